@@ -25,9 +25,10 @@
 //! exactly that: as the stopping profile takes u_a to zero at the berth, V_g,d → 0 and
 //! w_d → −ĉ, so the heading turns into the current and the shaft holds the ship at the current's
 //! speed through the water. On the legs the same triangle is the crab-angle compensation of the
-//! current. Past the berth, or short of it, the profile's sign makes the ship come back: no
-//! separate re-approach mode is needed. In calm water w_d → 0 and the rudder goes midships
-//! below the steering speed.
+//! current. Past the berth, or short of it, the profile's sign makes the ship come back. In
+//! calm water w_d → 0 and the rudder goes midships below the steering speed; set off the track
+//! there (by the wind in slack water), the lateral correction alone would be too slow to steer,
+//! so beyond the hold radius it is raised to the re-approach speed (D-TRK-19).
 
 pub mod current;
 pub mod geometry;
@@ -77,6 +78,11 @@ pub const FEEDFORWARD_RUDDER_FRACTION: f32 = 2.0 / 3.0;
 pub const COURSE_ALARM_SPEED_FRACTION: f32 = 0.25;
 /// Holding is reported within this many ship lengths of the berth at rest.
 pub const HOLD_RADIUS_LPP: f32 = 0.25;
+/// Lateral speed over ground of a re-approach, as a fraction of the transit speed (D-TRK-19):
+/// the rudder has (1/4)² = 6 % of its service lift there, and hard over the ships of D-TRK-17
+/// turn at about a tenth of a degree per second at that speed (B-573 0.11°/s at 1.5 m/s); a
+/// tenth of the transit speed does not steer.
+pub const REAPPROACH_SPEED_FRACTION: f32 = 0.25;
 /// Largest sideslip through the water used in the course correction, rad (20°; beyond it
 /// the ship is not under way in the sense of a course controller).
 pub const MAX_SIDESLIP_RAD: f32 = 0.349_065_85;
@@ -356,10 +362,21 @@ impl TrackControl {
         let y_tot = y_e + ILOS_GAIN * self.ilos_m;
         let lat_ref = u_along.abs().max(LATERAL_SPEED_MIN_MPS.min(delta / hold_s));
         let v_lat = -math::clamp(y_tot / delta, -1.0, 1.0) * lat_ref;
-        let v_ground_d = t_p * u_along + n_p * v_lat;
+        let mut v_ground_d = t_p * u_along + n_p * v_lat;
 
         // --- velocity triangle: the water velocity that makes good V_g,d ---
-        let w = water_velocity(v_ground_d, c, p.transit_speed_mps);
+        let mut w = water_velocity(v_ground_d, c, p.transit_speed_mps);
+        // Re-approach (D-TRK-19): set off the track beyond the hold radius with a wanted water
+        // velocity too slow for the rudder (slack water, the wind setting the ship off), the
+        // ship would lie with the rudder midships and drift. Come back at the re-approach
+        // speed (in the LOS shape, scaled by y_e/Δ up to Δ), which steers, and let the
+        // stopping profile take the way off again.
+        if math::hypot(w.x, w.y) < steer_speed && y_e.abs() > HOLD_RADIUS_LPP * p.lpp_m {
+            let v_re = REAPPROACH_SPEED_FRACTION * p.transit_speed_mps;
+            let v_lat = -math::clamp(y_tot / delta, -1.0, 1.0) * lat_ref.max(v_re);
+            v_ground_d = t_p * u_along + n_p * v_lat;
+            w = water_velocity(v_ground_d, c, p.transit_speed_mps);
+        }
         let w_speed = math::hypot(w.x, w.y);
         // Below the steering speed the triangle's direction carries no heading information
         // (calm water at rest): keep the track's course, ahead (D-TRK-07).
@@ -656,6 +673,7 @@ pub fn water_velocity(v_ground: Vector2<f32>, c: Vector2<f32>, max_mps: f32) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::route::Waypoint;
 
     #[test]
     fn nomoto_scheduling_keeps_kp_and_scales_kd_with_speed() {
@@ -703,6 +721,78 @@ mod tests {
             e.update(-5.0, r, 1.0);
         }
         assert_eq!(e.sway_per_yaw_rate_m(172.0), Some(-172.0));
+    }
+
+    /// A ship at rest in slack water, set 100 m off the final leg (0.58 L of the B-573's
+    /// defaults, beyond the hold radius), sits level with the berth.
+    fn at_rest_off_the_final_leg(east_m: f32) -> (TrackControl, TrackParams, Measurement) {
+        let params = crate::params::AutopilotParams::default();
+        let p = params.track_params();
+        let wp = |north_m, east_m| Waypoint {
+            north_m,
+            east_m,
+            turn_radius_m: 0.0,
+        };
+        let route = Route::new(&[wp(3000.0, 0.0), wp(0.0, 0.0)]).unwrap();
+        let tc = TrackControl::new(&route, &p);
+        let m = Measurement {
+            time_us: 0,
+            north_m: 0.0,
+            east_m,
+            heading_rad: core::f32::consts::PI,
+            surge_mps: 0.0,
+            sway_mps: 0.0,
+            yaw_rate_radps: 0.0,
+            rudder_rad: 0.0,
+            shaft_rps: 0.0,
+            valid: ValidFlags::all(),
+            surge_water_mps: 0.0,
+            sway_water_mps: 0.0,
+        };
+        (tc, p, m)
+    }
+
+    #[test]
+    fn set_off_the_track_in_slack_water_the_ship_re_approaches_with_steerage() {
+        // 100 m east of a southbound final leg: the track is to the west (starboard, the
+        // ship heading south). The plain lateral law would ask for 0.2 m/s, below the
+        // steering speed, and leave the rudder midships; the re-approach asks for the
+        // re-approach speed toward the track (D-TRK-19).
+        let (mut tc, p, m) = at_rest_off_the_final_leg(100.0);
+        let out = tc.update(&p, &m, 1.0);
+        let v_re = REAPPROACH_SPEED_FRACTION * p.transit_speed_mps;
+        assert!(v_re > 2.0 * p.steering_speed_mps());
+        // The heading order points at the track (west, −90°) within the along-track share.
+        let west = -core::f32::consts::FRAC_PI_2;
+        assert!(
+            math::wrap_pi(out.heading_desired_rad - west).abs() < 0.35,
+            "ψ_d = {}°",
+            out.heading_desired_rad.to_degrees()
+        );
+        // The speed order starts its ramp ahead (rate-limited from rest at the stopping
+        // deceleration); a few minutes later it has reached the re-approach speed.
+        assert!(out.speed_water_desired_mps > 0.0);
+        let mut last = out;
+        for _ in 0..300 {
+            last = tc.update(&p, &m, 1.0);
+        }
+        // The LOS shape scales it by y_e/Δ (Δ = 1 L at rest): 100/172 of v_re, 0.93 m/s.
+        let expected = v_re * (100.0 / (LOOKAHEAD_REST_LPP * p.lpp_m)).min(1.0);
+        assert!(expected > 2.0 * p.steering_speed_mps());
+        assert!(
+            (last.speed_water_desired_mps - expected).abs() < 0.05 * expected,
+            "{} against {expected}",
+            last.speed_water_desired_mps
+        );
+        // Within the hold radius the ordinary hold stays: no re-approach.
+        let (mut tc, p, m) = at_rest_off_the_final_leg(0.5 * HOLD_RADIUS_LPP * p.lpp_m);
+        for _ in 0..300 {
+            last = tc.update(&p, &m, 1.0);
+        }
+        assert!(
+            last.speed_water_desired_mps < p.steering_speed_mps(),
+            "{last:?}"
+        );
     }
 
     #[test]
