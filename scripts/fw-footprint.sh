@@ -17,7 +17,7 @@
 #     `-icount shift=0` (40 instructions per tick, checked against a calibration loop at boot),
 #     mean and maximum over a closed-loop berthing run of N steps (default 1500) driven by the host
 #     harness (firmware/host-harness, `pil-twin`), whose replies are checked byte for byte on the way.
-# Targets (D-CORE-01): flash <= 64 KiB, RAM incl. stack <= 16 KiB, <= 20,000 instructions per step. With
+# Targets (D-CORE-01, D-CORE-36): flash <= 64 KiB, RAM incl. stack <= 16 KiB, <= 32,768 instructions per step. With
 # --strict the script exits non-zero when a target is missed.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -33,7 +33,7 @@ while (($#)); do
 done
 FLASH_BUDGET=65536
 RAM_BUDGET=16384
-INSTR_BUDGET=20000
+INSTR_BUDGET=32768
 
 SIZE="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin/llvm-size"
 if [[ ! -x "$SIZE" ]]; then

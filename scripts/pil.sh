@@ -9,7 +9,8 @@
 #   2. determinism self-test: the core's self-test hash computed on the target in QEMU must equal
 #      the host's and the committed EXPECTED_HASH, for the libm and the micromath backend;
 #   3. the twin check: the firmware in QEMU against the in-process node, every reply byte for byte,
-#      1500 closed-loop steps through the MMG plant with NaN inputs; and its control: a firmware
+#      1500 closed-loop steps through the MMG plant with NaN inputs, once with track control and
+#      once with the paper's guidance (which must reach its astern phase); and its control: a firmware
 #      built with the other math backend must be caught as different;
 #   3b. the NMEA twin check (D-RUN-49): the firmware's NMEA build (feature `nmea`) against the
 #      in-process NMEA node (route in as WPL + RTE), every TXT/ROR/PRC/HTD/ALF/ALC/$PXAPS byte for
@@ -92,9 +93,10 @@ selftest_compare "$ELF_DIR_MM/selftest" "$HARNESS_BIN_MM/host-selftest"
 echo "pil: ok: target and host agree for both backends"
 
 step "3. twin check: firmware in QEMU vs in-process node, byte for byte"
-twin=$("$HARNESS_BIN/pil-twin" --steps "$TWIN_STEPS" "$ELF_DIR/autopilot")
+"$HARNESS_BIN/pil-twin" --steps "$TWIN_STEPS" --guidance track "$ELF_DIR/autopilot"
+twin=$("$HARNESS_BIN/pil-twin" --steps "$TWIN_STEPS" --guidance paper "$ELF_DIR/autopilot")
 echo "$twin"
-grep -q "Astern" <<<"$twin" || { echo "pil: FAILED: the twin run did not reach the astern phase (four-quadrant coverage)" >&2; exit 1; }
+grep -q "Astern" <<<"$twin" || { echo "pil: FAILED: the paper-guidance twin run did not reach the astern phase (four-quadrant coverage)" >&2; exit 1; }
 echo "  control: the micromath firmware against the libm host node must differ"
 if out=$("$HARNESS_BIN/pil-twin" --steps 200 "$ELF_DIR_MM/autopilot" 2>&1); then
     echo "$out"

@@ -1,5 +1,6 @@
 //! The sweep runs its cases in parallel; every case must come out exactly as when run alone
-//! (no shared state between runs), and the default set is the paper's seven current cases.
+//! (no shared state between runs), and the default set is the paper's seven current cases,
+//! flown here with the paper's guidance.
 //! The cases with the current along the final leg (toward north, stemmed by the ship on the
 //! final leg due south) arrive; the others are reported as they come out (the runner's
 //! `arrived`), since holding a single-screw ship at rest in a following or beam current without
@@ -12,7 +13,7 @@ use host_runner::sil::sweep;
 
 #[test]
 fn parallel_sweep_equals_each_case_run_alone() {
-    let base = Scenario::default_berthing();
+    let base = Scenario::default_berthing().with_paper_guidance();
     let cases = sweep::cases(
         &base,
         &[0.0, 0.5, 1.0, 1.5],

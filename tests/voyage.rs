@@ -1,7 +1,8 @@
 //! The default voyage (B-573 at Yangshan Port, 1.0 m/s current toward north, final leg due south
-//! stemming it) over the default in-memory link: it must arrive and stop at the berth, with the
-//! propeller taken through all four quadrants in the order of the paper's Fig. 12 and never
-//! beyond the −2 rev/s astern limit; the end-game must be steady (guidance never asks for a
+//! stemming it) over the default in-memory link: it must arrive and stop at the berth (with the
+//! default guidance, track control); with the paper's guidance the propeller is taken through
+//! all four quadrants in the order of the paper's Fig. 12 and never beyond the −2 rev/s astern
+//! limit; the end-game must be steady (guidance never asks for a
 //! crab, the holding shaft does not cycle); and it must stay so for currents a little off the
 //! default (0.9–1.1 m/s, ±5°).
 
@@ -47,7 +48,7 @@ fn default_voyage_arrives_and_stops_at_the_berth() {
 
 #[test]
 fn berthing_crosses_the_four_quadrants_in_order_within_the_astern_limit() {
-    let out = run_scenario(&default_with(LinkSpec::Mem)).unwrap();
+    let out = run_scenario(&default_with(LinkSpec::Mem).with_paper_guidance()).unwrap();
     assert_eq!(out.quadrants_visited(), vec![1, 2, 3, 4]);
     // The shaft never goes below the paper's −2 rev/s astern limit (§4.3), and the rudder never
     // beyond 35°.
@@ -149,12 +150,12 @@ fn holding_at_the_berth_is_steady() {
     }
 }
 
-/// The arrival is not a knife edge: currents of 0.9–1.1 m/s toward north and 1.0 m/s toward
-/// 5° either side of north all arrive within a quarter ship length, through Q1 → Q2 → Q3 → Q4,
-/// within the astern limit.
+/// The arrival of the paper's method is not a knife edge: currents of 0.9–1.1 m/s toward north
+/// and 1.0 m/s toward 5° either side of north all arrive within a quarter ship length, through
+/// Q1 → Q2 → Q3 → Q4, within the astern limit.
 #[test]
 fn arrival_is_robust_to_the_current_near_the_default() {
-    let base = Scenario::default_berthing();
+    let base = Scenario::default_berthing().with_paper_guidance();
     let cases = sweep::cases(&base, &[0.9, 0.95, 1.05, 1.1], &[5.0, 355.0], 1.0);
     assert_eq!(cases.len(), 6);
     let outs = sweep::run(&cases, &|| {});

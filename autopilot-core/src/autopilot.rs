@@ -183,10 +183,14 @@ impl Autopilot {
         &self.route
     }
 
-    /// The mode after the last step.
+    /// The mode after the last step: the berthing sequence's under the paper's guidance, the
+    /// mode of the last command under track control (whose law has no mode machine; the label
+    /// is `TrackControl::mode`).
     pub fn mode(&self) -> Mode {
         if self.faults_in_a_row >= self.params.limits.failsafe_after_steps {
             Mode::Failsafe
+        } else if self.params.track.guidance_law == GuidanceLaw::Track {
+            self.last_command.mode
         } else {
             self.sequence.mode()
         }

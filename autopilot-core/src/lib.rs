@@ -70,13 +70,15 @@
 //! ])?;
 //! let mut autopilot = Autopilot::new(AutopilotParams::default(), route)?;
 //!
-//! // The ship 50 m east (to starboard) of the first leg, heading north at 6.4 m/s.
+//! // The ship 50 m east (to starboard) of the first leg, heading north at 6.4 m/s over ground
+//! // and through the water (the speed log: slack water).
 //! let meas = Measurement {
 //!     time_us: 1_000_000,
 //!     north_m: 100.0,
 //!     east_m: 50.0,
 //!     heading_rad: 0.0,
 //!     surge_mps: 6.4,
+//!     surge_water_mps: 6.4,
 //!     valid: ValidFlags::ALL,
 //!     ..Measurement::default()
 //! };

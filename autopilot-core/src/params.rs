@@ -214,8 +214,8 @@ impl Default for InputLimits {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TrackControlParams {
-    /// Guidance law: the paper's [`GuidanceLaw::Paper`] (default) or [`GuidanceLaw::Track`]
-    /// (D-TRK-01: track control becomes the default once it passes its acceptance grid).
+    /// Guidance law: track control [`GuidanceLaw::Track`] (default) or the paper's
+    /// [`GuidanceLaw::Paper`], kept for the reproduction (D-TRK-01).
     pub guidance_law: GuidanceLaw,
     /// Nomoto gain K of the ship at `nomoto_speed_mps`, 1/s. Default 0.0562: identified on the
     /// plant's B-573 by a 5° rudder step at 6.4 m/s (host-runner `commission`, D-TRK-05).
@@ -242,7 +242,7 @@ pub struct TrackControlParams {
 impl Default for TrackControlParams {
     fn default() -> Self {
         Self {
-            guidance_law: GuidanceLaw::Paper,
+            guidance_law: GuidanceLaw::Track,
             nomoto_k_per_s: 0.0562,
             nomoto_t_s: 40.8,
             nomoto_speed_mps: 6.4,
@@ -260,10 +260,10 @@ impl Default for TrackControlParams {
 pub enum GuidanceLaw {
     /// Track control (`track`): planned-radius turns, current compensation, berthing into the
     /// current, alarms.
+    #[default]
     Track,
     /// The paper's method: enclosure-circle LOS with 2 L_pp switching (eq. 14-17), the PD of
     /// eq. 18 with fixed gains and the four-quadrant berthing sequence (`berthing`).
-    #[default]
     Paper,
 }
 

@@ -11,7 +11,7 @@
 use std::fmt;
 use std::time::{Duration, Instant};
 
-use autopilot_core::autopilot::AutopilotParams;
+use autopilot_core::autopilot::{AutopilotParams, GuidanceLaw};
 use autopilot_core::io::{Command, Mode, StatusFlags};
 use autopilot_core::link::{
     FrameDecoder, FrameMeta, FromAutopilot, MAX_FRAME_LEN, RouteUpload, SessionStart, ToAutopilot,
@@ -50,6 +50,9 @@ pub struct TwinScenario {
     /// rejection path must answer identically, and a NaN leaking into a command would show its
     /// platform's bits. `None`: clean measurements only.
     pub nan_every: Option<usize>,
+    /// The guidance law of the parameters sent (track control, the default, or the paper's
+    /// method, whose astern phase covers the four-quadrant feed-forward).
+    pub guidance: GuidanceLaw,
 }
 
 impl TwinScenario {
@@ -72,6 +75,7 @@ impl TwinScenario {
             current: Current::toward_deg(0.3, 120.0),
             steps,
             nan_every: Some(97),
+            guidance: GuidanceLaw::default(),
         }
     }
 }
@@ -273,7 +277,11 @@ pub fn run(target: &mut Qemu, scenario: &TwinScenario) -> Result<TwinReport, Twi
             control_period_us: period_us,
             nonce: 0x7717_0000_0000_0001,
         }),
-        ToAutopilot::SetParams(AutopilotParams::default()),
+        ToAutopilot::SetParams({
+            let mut p = AutopilotParams::default();
+            p.track.guidance_law = scenario.guidance;
+            p
+        }),
         ToAutopilot::RouteUpload(RouteUpload { waypoints }),
         ToAutopilot::Start,
     ] {

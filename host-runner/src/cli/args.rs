@@ -124,7 +124,7 @@ pub struct BerthArgs {
     #[arg(long, value_name = "M", value_parser = positive, allow_negative_numbers = true)]
     pub depth: Option<f64>,
     /// Guidance law: `track` (planned-radius turns, current compensation, berthing into the
-    /// current) or `paper` (the method of Chen et al. 2026, the default for now, D-TRK-01).
+    /// current; the default, D-TRK-01) or `paper` (the method of Chen et al. 2026).
     /// Overrides the scenario's `autopilot.track.guidance_law`.
     #[arg(long, value_name = "LAW")]
     pub guidance: Option<GuidanceArg>,
@@ -243,9 +243,9 @@ pub struct StopArgs {
 /// A guidance law on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum GuidanceArg {
-    /// Track control.
+    /// Track control (the default).
     Track,
-    /// The paper's method (the default).
+    /// The paper's method.
     Paper,
 }
 

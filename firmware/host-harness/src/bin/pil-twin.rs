@@ -1,11 +1,13 @@
-//! `pil-twin [--steps N] [--icount] [--footprint] [ELF]`: runs the twin check (firmware in QEMU
-//! against the in-process node, closed loop through the MMG plant) and prints what it covered.
+//! `pil-twin [--steps N] [--guidance track|paper] [--icount] [--footprint] [ELF]`: runs the twin
+//! check (firmware in QEMU against the in-process node, closed loop through the MMG plant, with
+//! the guidance law given, track control by default) and prints what it covered.
 //! With `--footprint` the ELF must be the `footprint` build: at the end of the run the firmware
 //! is told to report, and its `footprint:` line is printed. Exit status 0 = identical.
 
 use std::process::ExitCode;
 use std::time::Duration;
 
+use autopilot_core::autopilot::GuidanceLaw;
 use fw_host_harness::firmware;
 use fw_host_harness::twin::{self, TwinScenario};
 use qemu_process::{Qemu, QemuConfig};
@@ -23,6 +25,7 @@ fn main() -> ExitCode {
 fn run() -> Result<(), Box<dyn std::error::Error>> {
     let mut steps = 1500usize;
     let mut icount = false;
+    let mut guidance = GuidanceLaw::default();
     let mut footprint = false;
     let mut elf = None;
     let mut args = std::env::args().skip(1);
@@ -33,6 +36,15 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
                 steps = v
                     .parse()
                     .map_err(|_| format!("--steps: `{v}` is not a number"))?;
+            }
+            "--guidance" => {
+                guidance = match args.next().as_deref() {
+                    Some("track") => GuidanceLaw::Track,
+                    Some("paper") => GuidanceLaw::Paper,
+                    other => {
+                        return Err(format!("--guidance: `{other:?}` is not track or paper").into());
+                    }
+                };
             }
             "--icount" => icount = true,
             "--footprint" => footprint = true,
@@ -46,7 +58,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         config.icount_shift = Some(0);
     }
     let mut qemu = Qemu::spawn(&config)?;
-    let report = twin::run(&mut qemu, &TwinScenario::berthing(steps))?;
+    let scenario = TwinScenario {
+        guidance,
+        ..TwinScenario::berthing(steps)
+    };
+    let report = twin::run(&mut qemu, &scenario)?;
     println!(
         "pil-twin: identical: {} frames ({} measurement steps, {} with a rejected NaN input, {} reply bytes) in {:.2} s; modes (first step) {:?}; firmware {}",
         report.frames,
