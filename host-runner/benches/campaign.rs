@@ -2,7 +2,8 @@
 //! voyages (indices 0 … N − 1, seed 1; N = 1000, or `CAMPAIGN_BENCH_VOYAGES`) run as
 //! `host-runner campaign` runs them (ship commissioned once, in-process autopilot, no files),
 //! in a rayon pool of 2 threads (the 2-core machine) and of 1 thread (the per-voyage cost), for
-//! the spec's guidance (the scenario's: the paper's) and for track control.
+//! the spec's guidance (the scenario's default: track control), and in the pool of 2 for the
+//! paper's method.
 //!
 //! Criterion reports the wall time of N voyages. The machine is shared, so each benchmark also
 //! prints the CPU time (user + system of the whole process, from `/proc/self/stat`) per
@@ -66,11 +67,11 @@ fn bench(c: &mut Criterion) {
     let indices: Vec<u64> = (0..n).collect();
     let mut g = c.benchmark_group("campaign_default_spec");
     g.throughput(Throughput::Elements(n));
-    for (law, guidance) in [("paper", None), ("track", Some("track"))] {
+    for (law, guidance) in [("track", None), ("paper", Some("paper"))] {
         let spec = spec(guidance);
         for threads in [2usize, 1] {
-            if law == "track" && threads == 1 {
-                // the per-voyage cost of track control is the 2-thread CPU time already
+            if law == "paper" && threads == 1 {
+                // the per-voyage cost of the paper's method is the 2-thread CPU time already
                 continue;
             }
             let pool = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
