@@ -21,6 +21,14 @@
 //! (at the pending instant, with the data it has: stale data then fail the age limits) and
 //! resumes at the next instant after the new clock.
 //!
+//! **Watchdog (D-NMEA-27).** The bus clock stops with the bus. A host that calls
+//! [`NmeaNode::tick`] with a clock of its own (the firmware's timer, the runner's loop) gives the
+//! node a watchdog: once a route is loaded and a step has run, no step for
+//! `limits.failsafe_after_steps` control periods of that clock makes the node send the failsafe
+//! orders (rudder midships, the failsafe shaft speed; mode failsafe) with the LINK LOST alarm
+//! (its ALF), and again every period while the bus stays silent. The next step on the bus clock
+//! steers again and the alarm is rectified. A host that never calls `tick` has no watchdog.
+//!
 //! **Route.** A node built with [`NmeaNode::awaiting_route`] has no route: until one is loaded
 //! it answers every control instant with the idle orders (rudder midships, the failsafe shaft
 //! speed, mode idle). A complete RTE message whose waypoints are all known is loaded while the
@@ -28,7 +36,7 @@
 //! (D-NMEA-21); either way a TXT sentence says what happened.
 
 use autopilot_core::autopilot::{Autopilot, AutopilotParams, ParamError};
-use autopilot_core::io::{Command, Measurement, Mode, ValidFlags};
+use autopilot_core::io::{AlarmFlags, Command, Measurement, Mode, StatusFlags, ValidFlags};
 use autopilot_core::route::Route;
 
 use crate::aggregate::{Aggregator, AggregatorConfig, ConfigError};
@@ -112,6 +120,25 @@ pub struct NodeCounters {
     pub routes_rejected: u32,
     /// The last refusal, if any.
     pub last_route_rejection: Option<RouteRejection>,
+    /// Times the watchdog found the bus silent (D-NMEA-27).
+    pub watchdog_trips: u32,
+    /// Failsafe steps sent while the bus was silent.
+    pub failsafe_steps: u32,
+    /// Steps on the bus clock that ended a silence.
+    pub recoveries: u32,
+}
+
+/// The watchdog's state, on the clock of [`NmeaNode::tick`] (D-NMEA-27).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Watchdog {
+    /// The latest time `tick` gave, µs (monotonic: a smaller value is taken as the last).
+    now_us: Option<u64>,
+    /// The own-clock time of the last step on the bus clock.
+    fed_at_us: Option<u64>,
+    /// The bus is silent: failsafe orders are being sent.
+    lost: bool,
+    /// When the next failsafe step is due.
+    next_send_us: u64,
 }
 
 /// The autopilot behind an NMEA byte stream.
@@ -131,6 +158,7 @@ pub struct NmeaNode {
     next_control_us: u64,
     counters: NodeCounters,
     last: Option<Command>,
+    watchdog: Watchdog,
 }
 
 fn bump(c: &mut u32) {
@@ -184,6 +212,7 @@ impl NmeaNode {
             next_control_us: 0,
             counters: NodeCounters::default(),
             last: None,
+            watchdog: Watchdog::default(),
         })
     }
 
@@ -399,7 +428,60 @@ impl NmeaNode {
         self.clock_us = t;
     }
 
+    /// The node's own clock, `now_us` µs in a time base of its own (monotonic; a smaller value
+    /// than the last is taken as the last). Call it at least once per control period. When the
+    /// bus clock has run no step for `limits.failsafe_after_steps` periods of this clock (once a
+    /// route is loaded and a step has run), the failsafe orders go to `tx`, then once per
+    /// period while the bus stays silent (D-NMEA-27).
+    pub fn tick(&mut self, now_us: u64, tx: &mut impl FnMut(&[u8])) {
+        let now = self.watchdog.now_us.map_or(now_us, |last| last.max(now_us));
+        self.watchdog.now_us = Some(now);
+        let Some(fed_at) = self.watchdog.fed_at_us else {
+            return;
+        };
+        if !self.route_loaded {
+            return;
+        }
+        let period = self.period_us.get();
+        let limit = u64::from(self.autopilot.params().limits.failsafe_after_steps)
+            .max(1)
+            .saturating_mul(period);
+        let silent = now.saturating_sub(fed_at);
+        let due = if self.watchdog.lost {
+            now >= self.watchdog.next_send_us
+        } else if silent >= limit {
+            self.watchdog.lost = true;
+            bump(&mut self.counters.watchdog_trips);
+            true
+        } else {
+            false
+        };
+        if due {
+            self.watchdog.next_send_us = now.saturating_add(period);
+            // The bus time stands at its last value while the bus is silent (the alerts and the
+            // status are stamped with it; the next step on the bus clock is later).
+            let bus_now = self.clock_us;
+            let mut cmd = self.autopilot.failsafe_command(bus_now);
+            cmd.status |= StatusFlags::LINK_LOST;
+            cmd.alarms |= AlarmFlags::LINK_LOST;
+            bump(&mut self.counters.failsafe_steps);
+            let meas = self.aggregator.measurement(bus_now);
+            self.emit_step(&cmd, &meas, bus_now, tx);
+        }
+    }
+
+    /// The watchdog has found the bus silent and the node is sending the failsafe orders.
+    pub const fn bus_silent(&self) -> bool {
+        self.watchdog.lost
+    }
+
     fn step(&mut self, now_us: u64, tx: &mut impl FnMut(&[u8])) {
+        if let Some(now) = self.watchdog.now_us {
+            self.watchdog.fed_at_us = Some(now);
+        }
+        if core::mem::take(&mut self.watchdog.lost) {
+            bump(&mut self.counters.recoveries);
+        }
         let meas = self.aggregator.measurement(now_us);
         let dt_s = autopilot_core::node::dt_s_from_us(self.period_us.get());
         let cmd = if self.route_loaded {
@@ -415,10 +497,22 @@ impl NmeaNode {
             }
         };
         bump(&mut self.counters.steps);
+        self.emit_step(&cmd, &meas, now_us, tx);
+    }
+
+    /// The sentences of a step: ROR, PRC, HTD, the alerts that changed, ALC when due, `$PXAPS`.
+    fn emit_step(
+        &mut self,
+        cmd: &Command,
+        meas: &Measurement,
+        now_us: u64,
+        tx: &mut impl FnMut(&[u8]),
+    ) {
+        let cmd = *cmd;
         self.last = Some(cmd);
         self.emit_sentence(&Ror::from_command(&cmd), tx);
         self.emit_sentence(&Prc::from_command(&cmd), tx);
-        let htd = self.htd(&cmd, &meas);
+        let htd = self.htd(&cmd, meas);
         self.emit_sentence(&htd, tx);
         let changed = self.alerts.update(cmd.alarms, now_us);
         for k in changed.slots() {

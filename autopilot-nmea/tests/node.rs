@@ -142,3 +142,84 @@ fn rmc_status_v_counts_only_for_an_accepted_simulator_mode() {
         "V without a mode is never data"
     );
 }
+
+/// The `$PXAPS` status of a step's replies.
+fn status_of(replies: &[String]) -> autopilot_nmea::sentences::orders::ControllerStatus {
+    let last = replies
+        .iter()
+        .rev()
+        .find(|r| r.starts_with("$PXAPS"))
+        .expect("a status sentence");
+    parse_status(&Sentence::parse_line(last.as_bytes()).unwrap()).unwrap()
+}
+
+/// Ticks of the node's own clock at `t_s`, seconds.
+fn tick(n: &mut NmeaNode, t_s: f64) -> Vec<String> {
+    let mut out = Vec::new();
+    n.tick((t_s * 1e6) as u64, &mut |s: &[u8]| {
+        out.push(String::from_utf8_lossy(s).into_owned())
+    });
+    out
+}
+
+#[test]
+fn a_silent_bus_gets_the_failsafe_orders_by_the_nodes_own_clock_and_steering_resumes() {
+    use autopilot_core::io::{AlarmFlags, Mode};
+    let mut n = node();
+    let limit = AutopilotParams::default().limits.failsafe_after_steps as usize;
+    // Before any step the watchdog has nothing to guard, however long the silence.
+    assert!(tick(&mut n, 0.0).is_empty());
+    assert!(tick(&mut n, 100.0).is_empty());
+    // Ten periods of bus traffic, the own clock ticking beside it (offset: another time base).
+    let own = |k: usize| 100.0 + k as f64;
+    for k in 0..10 {
+        tick(&mut n, own(k));
+        feed(&mut n, &zda(k as f64));
+        feed(&mut n, &sensors());
+    }
+    assert!(!n.bus_silent());
+    tick(&mut n, own(10));
+    let steering = status_of(&feed(&mut n, &zda(10.0)));
+    assert_ne!(steering.mode, Mode::Failsafe as u8);
+    // The bus falls silent after the step of 10 s (own clock 110 s): nothing for
+    // `limit` − 1 periods, the failsafe orders with the LINK LOST alarm at `limit`.
+    for k in 1..limit {
+        assert!(tick(&mut n, own(10 + k)).is_empty(), "period {k}");
+    }
+    let tripped = tick(&mut n, own(10 + limit));
+    let st = status_of(&tripped);
+    assert_eq!(st.mode, Mode::Failsafe as u8, "{tripped:?}");
+    assert_ne!(st.alarms & AlarmFlags::LINK_LOST.bits(), 0, "{tripped:?}");
+    assert!(
+        tripped
+            .iter()
+            .any(|r| r.starts_with("$AGALF") && r.contains("LINK LOST")),
+        "{tripped:?}"
+    );
+    assert!(n.bus_silent());
+    assert_eq!(n.counters().watchdog_trips, 1);
+    // Once per period while silent, not at every tick.
+    assert!(tick(&mut n, own(10 + limit) + 0.5).is_empty());
+    assert!(!tick(&mut n, own(11 + limit)).is_empty());
+    assert_eq!(n.counters().failsafe_steps, 2);
+    // The bus comes back. Its first ZDA runs the pending step (instant 10 s, with the data it
+    // has: stale, so still failsafe), which ends the silence: the LINK LOST alert is announced
+    // rectified (ALF state U). The next step, on fresh data, steers again.
+    let back = 20.0;
+    let first = feed(&mut n, &zda(back));
+    assert!(
+        first
+            .iter()
+            .any(|r| r.starts_with("$AGALF") && r.contains(",U,") && r.contains("LINK LOST")),
+        "the rectified alert is announced: {first:?}"
+    );
+    assert_eq!(status_of(&first).alarms & AlarmFlags::LINK_LOST.bits(), 0);
+    feed(&mut n, &sensors());
+    tick(&mut n, own(20));
+    let resumed = feed(&mut n, &zda(back + 1.0));
+    let st = status_of(&resumed);
+    assert_ne!(st.mode, Mode::Failsafe as u8, "{resumed:?}");
+    assert_eq!(st.alarms & AlarmFlags::LINK_LOST.bits(), 0, "{resumed:?}");
+    assert!(!n.bus_silent());
+    assert_eq!(n.counters().recoveries, 1);
+}

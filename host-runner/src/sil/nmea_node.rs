@@ -57,8 +57,14 @@ pub fn serve_until_idle<L: Link>(
     idle: Option<Duration>,
 ) -> Result<NmeaNode, SideError> {
     let mut buf = [0u8; 1024];
-    let mut last = std::time::Instant::now();
+    let started = std::time::Instant::now();
+    let mut last = started;
     loop {
+        // The node's own clock is this loop's wall clock: a bus that falls silent gets the
+        // failsafe orders (D-NMEA-27), as a node on a ship's bus would give them.
+        let mut replies: Vec<Vec<u8>> = Vec::new();
+        let now_us = u64::try_from(started.elapsed().as_micros()).unwrap_or(u64::MAX);
+        node.tick(now_us, &mut |s: &[u8]| replies.push(s.to_vec()));
         let Ok(n) = link.recv(&mut buf, Duration::from_millis(200)) else {
             return Ok(node);
         };
@@ -67,7 +73,6 @@ pub fn serve_until_idle<L: Link>(
         } else if idle.is_some_and(|d| last.elapsed() >= d) {
             return Ok(node);
         }
-        let mut replies: Vec<Vec<u8>> = Vec::new();
         node.receive(buf.get(..n).unwrap_or(&[]), &mut |s: &[u8]| {
             replies.push(s.to_vec())
         });

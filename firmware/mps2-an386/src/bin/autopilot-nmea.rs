@@ -4,7 +4,9 @@
 //! ALC, ARC, TXT, `$PXAPS`) goes back out on UART0 (D-NMEA-11, D-NMEA-20 … 26). The node is
 //! commissioned at build time with the parameters and frame origin of
 //! `firmware/nmea-twin/nmea_twin_config.rs` (D-RUN-49) and takes its route from the bridge
-//! (D-RUN-62). No heap; the node lives in `.bss`.
+//! (D-RUN-62). No heap; the node lives in `.bss`. The board's SysTick clock drives the node's
+//! watchdog (`NmeaNode::tick` every loop pass): a silent bus gets the failsafe orders
+//! (D-NMEA-27).
 #![no_std]
 #![no_main]
 
@@ -14,6 +16,7 @@ use autopilot_nmea::geo::Geodetic;
 use autopilot_nmea::node::{NmeaNode, NodeConfig};
 use autopilot_nmea::sentences::Policy;
 use cortex_m_rt::entry;
+use firmware_mps2_an386::clock::Clock;
 use firmware_mps2_an386::{boot, report};
 
 include!("../../../nmea-twin/nmea_twin_config.rs");
@@ -43,8 +46,12 @@ fn main() -> ! {
         report::fail_with("NMEA node already created");
     };
     let node = node.insert(built);
+    let mut clock = Clock::start(&board.ticks);
     let uart = &mut board.uart;
     loop {
+        node.tick(clock.now_us(&board.ticks), &mut |sentence| {
+            uart.write_all(sentence)
+        });
         if let Some(byte) = uart.try_read() {
             node.receive_byte(byte, &mut |sentence| uart.write_all(sentence));
         }
