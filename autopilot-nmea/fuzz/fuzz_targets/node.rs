@@ -1,8 +1,9 @@
 //! The NMEA node on any input (D-NMEA-11, 20 … 26): each line of the fuzzer's data is framed as
 //! a sentence with a valid checksum (so the parsers, the route exchange, the alert commands and
 //! the clock are reached, not only the framing), after a fixed preamble that loads a route and
-//! starts the clock. Never panics; everything the node writes is a valid sentence of at most
-//! 82 characters that frames again with a good checksum.
+//! starts the clock; the node's own clock (its watchdog, D-NMEA-27) ticks 0.7 s per line. Never
+//! panics; everything the node writes is a valid sentence of at most 82 characters that frames
+//! again with a good checksum.
 #![no_main]
 
 use autopilot_core::autopilot::AutopilotParams;
@@ -40,16 +41,11 @@ fuzz_target!(|data: &[u8]| {
     let Ok(mut node) = NmeaNode::awaiting_route(config, AutopilotParams::default()) else {
         return;
     };
-    let mut input = Vec::new();
+    let mut preamble = Vec::new();
     for p in PREAMBLE {
-        frame(p, &mut input);
+        frame(p, &mut preamble);
     }
-    for line in data.split(|&b| b == b'\n') {
-        frame(line, &mut input);
-    }
-    let mut replies = 0u32;
-    node.receive(&input, &mut |s: &[u8]| {
-        replies += 1;
+    let mut check = |s: &[u8]| {
         assert!(s.len() <= 82, "{} bytes", s.len());
         let mut r = SentenceReader::new();
         let framed: Vec<_> = s.iter().filter_map(|&b| r.push(b)).collect();
@@ -58,8 +54,16 @@ fuzz_target!(|data: &[u8]| {
             "the node wrote {:?}",
             String::from_utf8_lossy(s)
         );
-    });
+    };
+    node.receive(&preamble, &mut check);
+    // The node's own clock advances 0.7 s per line (D-NMEA-27), so inputs without ZDA lines
+    // reach the watchdog's failsafe steps and the recovery.
+    for (k, line) in data.split(|&b| b == b'\n').enumerate() {
+        node.tick(k as u64 * 700_000, &mut check);
+        let mut input = Vec::new();
+        frame(line, &mut input);
+        node.receive(&input, &mut check);
+    }
     assert!(node.counters().routes_accepted >= 1, "the preamble's route");
     assert_eq!(node.counters().write_errors, 0);
-    let _ = replies;
 });
