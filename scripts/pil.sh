@@ -22,7 +22,7 @@
 #   6. the panic-free proof (scripts/fw-panic-free.sh): the whole autopilot firmware links with an
 #      undefined panic handler, and a deliberately panicking build does not;
 #   7. the footprint report (scripts/fw-footprint.sh --strict): flash <= 64 KiB (the budget link),
-#      RAM incl. stack <= 16 KiB (D-CORE-01), <= 20,000 instructions per step.
+#      RAM incl. stack <= 16 KiB (D-CORE-01), <= 32,768 instructions per step (D-CORE-36).
 # The functional tests use the firmware linked with the whole-board memory map (memory-board.x):
 # the same code as the budget build (memory-budget.x), which step 6 checks.
 set -euo pipefail

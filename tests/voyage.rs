@@ -76,14 +76,14 @@ fn every_waypoint_leg_is_visited_in_order() {
     );
 }
 
-/// Near the berth R₀(d) shrinks below the cross-track error, where the pure circle law would ask
+/// The paper's guidance: near the berth R₀(d) shrinks below the cross-track error, where the pure circle law would ask
 /// for a heading 90° off the leg. With the look-ahead floor the desired
 /// heading on the final leg (course 180°) stays within atan(y_e/L_pp) of it, and the ship is
 /// held on the leg: no row of the end-game more than 30° off the leg, and no rudder hard over
 /// for more than a minute at a time.
 #[test]
 fn end_game_guidance_is_bounded_and_the_rudder_not_pinned() {
-    let out = run_scenario(&default_with(LinkSpec::Mem)).unwrap();
+    let out = run_scenario(&default_with(LinkSpec::Mem).with_paper_guidance()).unwrap();
     let end_game = out.trace.rows.iter().filter(|r| {
         matches!(
             r.mode,

@@ -6,7 +6,9 @@
 //!  meas, dt_s ──► checks ──rejected/missing──► hold last command ──N times──► Failsafe
 //!                   │ accepted
 //!                   ▼
-//!   LOS guidance (ψ_d, y_e, d, s_go) ──► berthing mode machine ──► speed plan (u_d, u̇_d)
+//!   track control (default, `track`): planned track, current estimate, velocity triangle
+//!        ──► ψ_d, δ_ff, Nomoto-scheduled PD gains, u_w,d (speed through the water)
+//!   or the paper's law: LOS guidance (ψ_d, y_e, d, s_go) ──► berthing mode machine ──► (u_d, u̇_d)
 //!        │                                                              │
 //!        ▼                                                              ▼
 //!   heading PD (eq. 18) ──► δ_c              feed-forward n_ff (4Q tables) + PI (eq. 19) ──► n_c
@@ -501,6 +503,24 @@ mod tests {
             valid: ValidFlags::ALL,
             ..Measurement::default()
         }
+    }
+
+    #[test]
+    fn the_mode_is_track_controls_under_the_default_guidance() {
+        // The default law is track control, which has no mode machine: `mode()` reports the
+        // mode of its last command (what the NMEA route rule and the heartbeats read).
+        let mut ap = Autopilot::new(AutopilotParams::default(), route()).unwrap();
+        assert_eq!(ap.mode(), Mode::Idle);
+        let mut m = meas(1_000_000, 100.0, 0.0, 0.0, 6.4);
+        m.surge_water_mps = 6.4;
+        let cmd = ap.step(Some(&m), 1.0);
+        assert_eq!(cmd.mode, Mode::Transit);
+        assert_eq!(ap.mode(), Mode::Transit);
+        // The berthing sequence of the paper's law never left Idle.
+        assert_eq!(ap.sequence.mode(), Mode::Idle);
+        // Failsafe overrides either.
+        let _ = ap.failsafe_command(2_000_000);
+        assert_eq!(ap.mode(), Mode::Failsafe);
     }
 
     #[test]

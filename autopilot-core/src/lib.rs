@@ -1,11 +1,19 @@
 //! `autopilot-core`: the berthing autopilot that runs on the bridge computer.
 //!
-//! The method of Chen et al. 2026 ([Chen2026]): line-of-sight waypoint guidance with a dynamic
-//! acceptance radius (eq. 14–17), a PD heading controller (eq. 18), a PI shaft-speed controller
-//! (eq. 19) with a four-quadrant propeller feed-forward (Table A1, Ka 4-70 in nozzle 19A), and a
-//! berthing sequence that stops the ship by reversing the propeller through all four quadrants
-//! and backs it onto the berth. The same code runs in software-in-the-loop on the host and on
-//! the target.
+//! Two guidance laws share the controllers, the four-quadrant propeller feed-forward (Table A1,
+//! Ka 4-70 in nozzle 19A) and the link:
+//! - **track control** ([`track`], the default, D-TRK-01 … 20): legs joined by arcs of a planned
+//!   radius with a wheel-over point, integral LOS, the current estimated on board from GNSS
+//!   against the speed log and compensated through the velocity triangle, a berthing plan that
+//!   heads into the current and comes back to the berth, heading gains from the ship's Nomoto
+//!   model scheduled with speed, and the track-control alarms of IMO MSC.74(69);
+//! - **the method of Chen et al. 2026** ([Chen2026], `GuidanceLaw::Paper`, kept for the
+//!   reproduction): line-of-sight waypoint guidance with a dynamic acceptance radius
+//!   (eq. 14–17), a PD heading controller (eq. 18), a PI shaft-speed controller (eq. 19) and a
+//!   berthing sequence that stops the ship by reversing the propeller through all four
+//!   quadrants and backs it onto the berth.
+//!
+//! The same code runs in software-in-the-loop on the host and on the target.
 //!
 //! **Time and memory.** One [`Autopilot::step`](autopilot::Autopilot::step) per control period,
 //! no clock inside (time comes in as `dt_s`), no allocation, no recursion, no loops whose length
@@ -28,8 +36,9 @@
 //!
 //! # Anti-goals
 //!
-//! - No estimator or wave filter: the measurement is used as it comes (position of midship,
-//!   velocity over ground).
+//! - No wave filter or state estimator beyond track control's low-pass current estimate and
+//!   its pivot-point estimate: the measurement is used as it comes (position of midship,
+//!   velocity over ground and through the water).
 //! - No clock, logging, allocation or I/O in the core; the byte link ([`link`], [`node`]) is a
 //!   pure function of bytes too.
 //! - Not a plant model: [`selftest::SyntheticShip`] is a toy for self-tests; the reference ship
@@ -37,22 +46,26 @@
 //!
 //! # Supported
 //!
-//! - Routes of 2 ..= 32 waypoints ([`route::ROUTE_CAPACITY`]) of straight legs; the last
-//!   waypoint is the berth.
-//! - Enclosure-circle LOS with along-track switching at 2 L_pp and the dynamic radius R₀(d) on
-//!   the final approach; signed cross-track error (positive to starboard of the leg).
-//! - The mode machine Idle → Transit → Approach → Braking → Astern → Holding, with Failsafe
-//!   ([`berthing`]); a single fixed-pitch Ka 4-70 ducted propeller, P/D 0.6 … 1.4.
+//! - Routes of 2 ..= 32 waypoints ([`route::ROUTE_CAPACITY`]); the last waypoint is the berth.
+//!   Track control turns on a planned radius per waypoint (or the ship's default); the paper's
+//!   law flies straight legs.
+//! - Track control ([`track`]): the planned track of legs and arcs, the current estimate from a
+//!   dual-axis speed log, berthing into the current and the re-approach, the alarms (cross-track,
+//!   course difference, low speed, sensor failure, early course change, course change).
+//! - The paper's law: enclosure-circle LOS with along-track switching at 2 L_pp and the dynamic
+//!   radius R₀(d) on the final approach; the mode machine Idle → Transit → Approach → Braking →
+//!   Astern → Holding, with Failsafe ([`berthing`]).
+//! - A single fixed-pitch Ka 4-70 ducted propeller, P/D 0.6 … 1.4.
 //! - Targets `thumbv6m-none-eabi` (Cortex-M0+, use the `micromath` feature for speed) and up,
 //!   `thumbv7em-none-eabihf` (Cortex-M4F), and the host.
 //!
 //! # Not supported
 //!
-//! - Curved paths, collision avoidance, wind or wave feed-forward, current estimation (the
-//!   autopilot sees speed over ground only).
-//! - Lateral position control at the berth by thrusters or tugs: laterally only the rudder acts,
-//!   which needs a route whose final leg stems the current ([`berthing`], "Rudder"); a
-//!   following or beam current at the berth is not held.
+//! - Collision avoidance, wind or wave feed-forward (the wind acts as a disturbance the loops
+//!   reject as far as the rudder allows, D-TRK-20).
+//! - Thrusters or tugs: laterally and in yaw only the rudder acts, which at the speeds of the
+//!   hold at the berth has a few per cent of its service force (D-TRK-17); the paper's law
+//!   needs a route whose final leg stems the current ([`berthing`], "Rudder").
 //! - Controllable-pitch propellers, twin screws, propeller tables other than Ka 4-70.
 //!
 //! # Example

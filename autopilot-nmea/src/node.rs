@@ -26,8 +26,13 @@
 //! node a watchdog: once a route is loaded and a step has run, no step for
 //! `limits.failsafe_after_steps` control periods of that clock makes the node send the failsafe
 //! orders (rudder midships, the failsafe shaft speed; mode failsafe) with the LINK LOST alarm
-//! (its ALF), and again every period while the bus stays silent. The next step on the bus clock
-//! steers again and the alarm is rectified. A host that never calls `tick` has no watchdog.
+//! (its ALF), and again every period while the bus stays silent. The first ZDA after the
+//! silence restarts the control schedule at the next instant after it, so the data held from
+//! before the silence steer nothing; then, as the frame node (D-CORE-11),
+//! [`RECOVERY_MEASUREMENTS`] accepted steps in a row are answered with the failsafe orders until
+//! the last, which steers again with `StatusFlags::LINK_RECOVERED`, and the alarm is rectified.
+//! A step whose measurement the autopilot does not accept does not feed the watchdog (dead
+//! sensors on a live bus trip it too). A host that never calls `tick` has no watchdog.
 //!
 //! **Route.** A node built with [`NmeaNode::awaiting_route`] has no route: until one is loaded
 //! it answers every control instant with the idle orders (rudder midships, the failsafe shaft
@@ -37,6 +42,8 @@
 
 use autopilot_core::autopilot::{Autopilot, AutopilotParams, ParamError};
 use autopilot_core::io::{AlarmFlags, Command, Measurement, Mode, StatusFlags, ValidFlags};
+use autopilot_core::link::LinkState;
+use autopilot_core::node::RECOVERY_MEASUREMENTS;
 use autopilot_core::route::Route;
 
 use crate::aggregate::{Aggregator, AggregatorConfig, ConfigError};
@@ -133,10 +140,15 @@ pub struct NodeCounters {
 struct Watchdog {
     /// The latest time `tick` gave, µs (monotonic: a smaller value is taken as the last).
     now_us: Option<u64>,
-    /// The own-clock time of the last step on the bus clock.
+    /// The own-clock time of the last step whose measurement the autopilot accepted.
     fed_at_us: Option<u64>,
-    /// The bus is silent: failsafe orders are being sent.
-    lost: bool,
+    /// Nominal, lost (failsafe orders every period) or recovering (valid steps again, fewer
+    /// than [`RECOVERY_MEASUREMENTS`] in a row: still the failsafe orders).
+    state: LinkState,
+    /// Accepted steps in a row since the loss.
+    valid_in_a_row: u16,
+    /// The bus clock has not run since the trip: its next ZDA starts a new schedule.
+    resync: bool,
     /// When the next failsafe step is due.
     next_send_us: u64,
 }
@@ -417,6 +429,15 @@ impl NmeaNode {
             return;
         };
         bump(&mut self.counters.clock_ticks);
+        if core::mem::take(&mut self.watchdog.resync) {
+            // The first ZDA after the bus fell silent: the pending instant lies before the
+            // silence and the data held for it are the silence's; the schedule resumes at the
+            // first instant after this clock, on data that arrive from now on (D-NMEA-27).
+            let p = self.period_us.get();
+            self.next_control_us = (t / p).saturating_add(1).saturating_mul(p);
+            self.clock_us = t;
+            return;
+        }
         if self.next_control_us < t && self.next_control_us <= self.clock_us {
             let c = self.next_control_us;
             self.step(c, tx);
@@ -446,45 +467,77 @@ impl NmeaNode {
         let limit = u64::from(self.autopilot.params().limits.failsafe_after_steps)
             .max(1)
             .saturating_mul(period);
-        let silent = now.saturating_sub(fed_at);
-        let due = if self.watchdog.lost {
-            now >= self.watchdog.next_send_us
-        } else if silent >= limit {
-            self.watchdog.lost = true;
-            bump(&mut self.counters.watchdog_trips);
-            true
-        } else {
-            false
+        let due = match self.watchdog.state {
+            LinkState::Nominal if now.saturating_sub(fed_at) >= limit => {
+                self.watchdog.state = LinkState::Lost;
+                self.watchdog.valid_in_a_row = 0;
+                self.watchdog.resync = true;
+                bump(&mut self.counters.watchdog_trips);
+                true
+            }
+            LinkState::Nominal => false,
+            LinkState::Lost | LinkState::Recovering => now >= self.watchdog.next_send_us,
         };
         if due {
-            self.watchdog.next_send_us = now.saturating_add(period);
             // The bus time stands at its last value while the bus is silent (the alerts and the
             // status are stamped with it; the next step on the bus clock is later).
             let bus_now = self.clock_us;
-            let mut cmd = self.autopilot.failsafe_command(bus_now);
-            cmd.status |= StatusFlags::LINK_LOST;
-            cmd.alarms |= AlarmFlags::LINK_LOST;
-            bump(&mut self.counters.failsafe_steps);
             let meas = self.aggregator.measurement(bus_now);
-            self.emit_step(&cmd, &meas, bus_now, tx);
+            self.emit_failsafe(&meas, bus_now, tx);
         }
     }
 
-    /// The watchdog has found the bus silent and the node is sending the failsafe orders.
-    pub const fn bus_silent(&self) -> bool {
-        self.watchdog.lost
+    /// The failsafe orders of the watchdog (LINK LOST), stamped `bus_now`.
+    fn emit_failsafe(&mut self, meas: &Measurement, bus_now: u64, tx: &mut impl FnMut(&[u8])) {
+        if let Some(now) = self.watchdog.now_us {
+            self.watchdog.next_send_us = now.saturating_add(self.period_us.get());
+        }
+        let mut cmd = self.autopilot.failsafe_command(bus_now);
+        cmd.status |= StatusFlags::LINK_LOST;
+        cmd.alarms |= AlarmFlags::LINK_LOST;
+        bump(&mut self.counters.failsafe_steps);
+        self.emit_step(&cmd, meas, bus_now, tx);
+    }
+
+    /// The watchdog's state: nominal, lost (the bus fell silent: failsafe orders) or
+    /// recovering (valid steps again, fewer than [`RECOVERY_MEASUREMENTS`] in a row).
+    pub const fn link_state(&self) -> LinkState {
+        self.watchdog.state
     }
 
     fn step(&mut self, now_us: u64, tx: &mut impl FnMut(&[u8])) {
-        if let Some(now) = self.watchdog.now_us {
-            self.watchdog.fed_at_us = Some(now);
-        }
-        if core::mem::take(&mut self.watchdog.lost) {
-            bump(&mut self.counters.recoveries);
-        }
         let meas = self.aggregator.measurement(now_us);
         let dt_s = autopilot_core::node::dt_s_from_us(self.period_us.get());
-        let cmd = if self.route_loaded {
+        let accepted = self.route_loaded && self.autopilot.accepts(&meas, dt_s);
+        if accepted {
+            self.watchdog.fed_at_us = self.watchdog.now_us;
+        }
+        // After a loss, RECOVERY_MEASUREMENTS accepted steps in a row before steering again,
+        // each answered with the failsafe orders until then (as the frame node, D-CORE-11).
+        let mut recovered = false;
+        match self.watchdog.state {
+            LinkState::Nominal => {}
+            LinkState::Lost | LinkState::Recovering if accepted => {
+                self.watchdog.valid_in_a_row = self.watchdog.valid_in_a_row.saturating_add(1);
+                if self.watchdog.valid_in_a_row < RECOVERY_MEASUREMENTS {
+                    self.watchdog.state = LinkState::Recovering;
+                    bump(&mut self.counters.steps);
+                    self.emit_failsafe(&meas, now_us, tx);
+                    return;
+                }
+                self.watchdog.state = LinkState::Nominal;
+                self.watchdog.valid_in_a_row = 0;
+                bump(&mut self.counters.recoveries);
+                recovered = true;
+            }
+            LinkState::Lost | LinkState::Recovering => {
+                self.watchdog.valid_in_a_row = 0;
+                bump(&mut self.counters.steps);
+                self.emit_failsafe(&meas, now_us, tx);
+                return;
+            }
+        }
+        let mut cmd = if self.route_loaded {
             self.autopilot.step(Some(&meas), dt_s)
         } else {
             // No route yet: the idle orders.
@@ -496,6 +549,9 @@ impl NmeaNode {
                 ..Command::default()
             }
         };
+        if recovered {
+            cmd.status |= StatusFlags::LINK_RECOVERED;
+        }
         bump(&mut self.counters.steps);
         self.emit_step(&cmd, &meas, now_us, tx);
     }

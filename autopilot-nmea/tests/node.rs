@@ -164,25 +164,25 @@ fn tick(n: &mut NmeaNode, t_s: f64) -> Vec<String> {
 
 #[test]
 fn a_silent_bus_gets_the_failsafe_orders_by_the_nodes_own_clock_and_steering_resumes() {
-    use autopilot_core::io::{AlarmFlags, Mode};
+    use autopilot_core::io::{AlarmFlags, Mode, StatusFlags};
+    use autopilot_core::link::LinkState;
+    use autopilot_core::node::RECOVERY_MEASUREMENTS;
     let mut n = node();
     let limit = AutopilotParams::default().limits.failsafe_after_steps as usize;
     // Before any step the watchdog has nothing to guard, however long the silence.
     assert!(tick(&mut n, 0.0).is_empty());
     assert!(tick(&mut n, 100.0).is_empty());
-    // Ten periods of bus traffic, the own clock ticking beside it (offset: another time base).
+    // Ten periods of bus traffic, the own clock ticking beside it (another time base); the
+    // sensors of the last instant are sent too, just before the bus falls silent.
     let own = |k: usize| 100.0 + k as f64;
-    for k in 0..10 {
+    for k in 0..=10 {
         tick(&mut n, own(k));
         feed(&mut n, &zda(k as f64));
         feed(&mut n, &sensors());
     }
-    assert!(!n.bus_silent());
-    tick(&mut n, own(10));
-    let steering = status_of(&feed(&mut n, &zda(10.0)));
-    assert_ne!(steering.mode, Mode::Failsafe as u8);
-    // The bus falls silent after the step of 10 s (own clock 110 s): nothing for
-    // `limit` − 1 periods, the failsafe orders with the LINK LOST alarm at `limit`.
+    assert_eq!(n.link_state(), LinkState::Nominal);
+    // Silent from own 110 s: nothing for `limit` − 1 periods, the failsafe orders with the
+    // LINK LOST alarm at `limit`.
     for k in 1..limit {
         assert!(tick(&mut n, own(10 + k)).is_empty(), "period {k}");
     }
@@ -196,30 +196,48 @@ fn a_silent_bus_gets_the_failsafe_orders_by_the_nodes_own_clock_and_steering_res
             .any(|r| r.starts_with("$AGALF") && r.contains("LINK LOST")),
         "{tripped:?}"
     );
-    assert!(n.bus_silent());
+    assert_eq!(n.link_state(), LinkState::Lost);
     assert_eq!(n.counters().watchdog_trips, 1);
     // Once per period while silent, not at every tick.
     assert!(tick(&mut n, own(10 + limit) + 0.5).is_empty());
     assert!(!tick(&mut n, own(11 + limit)).is_empty());
     assert_eq!(n.counters().failsafe_steps, 2);
-    // The bus comes back. Its first ZDA runs the pending step (instant 10 s, with the data it
-    // has: stale, so still failsafe), which ends the silence: the LINK LOST alert is announced
-    // rectified (ALF state U). The next step, on fresh data, steers again.
-    let back = 20.0;
-    let first = feed(&mut n, &zda(back));
-    assert!(
-        first
-            .iter()
-            .any(|r| r.starts_with("$AGALF") && r.contains(",U,") && r.contains("LINK LOST")),
-        "the rectified alert is announced: {first:?}"
-    );
-    assert_eq!(status_of(&first).alarms & AlarmFlags::LINK_LOST.bits(), 0);
-    feed(&mut n, &sensors());
-    tick(&mut n, own(20));
-    let resumed = feed(&mut n, &zda(back + 1.0));
-    let st = status_of(&resumed);
-    assert_ne!(st.mode, Mode::Failsafe as u8, "{resumed:?}");
-    assert_eq!(st.alarms & AlarmFlags::LINK_LOST.bits(), 0, "{resumed:?}");
-    assert!(!n.bus_silent());
+    // The bus clock comes back alone, long after: the data held from before the silence must
+    // not steer the ship. Its first ZDA only restarts the schedule.
+    let back = 40usize;
+    assert!(feed(&mut n, &zda(back as f64)).is_empty());
+    assert_eq!(n.link_state(), LinkState::Lost);
+    // With data again: RECOVERY_MEASUREMENTS accepted steps in a row, the failsafe orders until
+    // the last, which steers and says LINK_RECOVERED; the alert is then rectified.
+    let mut outcomes = Vec::new();
+    let mut states = Vec::new();
+    for k in 0..=RECOVERY_MEASUREMENTS as usize {
+        tick(&mut n, own(back + k));
+        let replies = feed(&mut n, &sensors());
+        assert!(replies.is_empty());
+        outcomes.push(feed(&mut n, &zda((back + k + 1) as f64)));
+        states.push(n.link_state());
+    }
+    // The first of those ZDAs only passes the instant the schedule restarted at.
+    assert!(outcomes[0].is_empty(), "{:?}", outcomes[0]);
+    let steps = &outcomes[1..];
+    for (k, r) in steps.iter().enumerate() {
+        let st = status_of(r);
+        if k + 1 < RECOVERY_MEASUREMENTS as usize {
+            assert_eq!(st.mode, Mode::Failsafe as u8, "step {k}: {r:?}");
+            assert_eq!(states[k + 1], LinkState::Recovering);
+        } else {
+            assert_ne!(st.mode, Mode::Failsafe as u8, "step {k}: {r:?}");
+            assert_ne!(st.status & StatusFlags::LINK_RECOVERED.bits(), 0, "{r:?}");
+            assert_eq!(st.alarms & AlarmFlags::LINK_LOST.bits(), 0, "{r:?}");
+            assert!(
+                r.iter().any(|l| l.starts_with("$AGALF")
+                    && l.contains(",U,")
+                    && l.contains("LINK LOST")),
+                "the rectified alert is announced: {r:?}"
+            );
+        }
+    }
+    assert_eq!(n.link_state(), LinkState::Nominal);
     assert_eq!(n.counters().recoveries, 1);
 }

@@ -188,7 +188,6 @@ fn alerts_match(label: &str, frame: &RunOutcome, nmea: &RunOutcome, ending: Endi
 #[test]
 fn alarms_in_a_1_mps_cross_current_reach_the_bridge_as_on_the_frame_link() {
     let mut s = scenario(None);
-    s.autopilot.track.guidance_law = autopilot_core::autopilot::GuidanceLaw::Track;
     s.current.speed_mps = 1.0;
     s.current.toward_rad = 90f64.to_radians();
     let mut frame_s = s.clone();
@@ -213,8 +212,12 @@ fn alarms_in_a_1_mps_cross_current_reach_the_bridge_as_on_the_frame_link() {
 }
 
 #[test]
-fn default_voyage_over_nmea_matches_the_frame_link() {
-    compare("yangshan-b573", scenario(None), Ending::Settles);
+fn default_voyage_with_the_papers_guidance_over_nmea_matches_the_frame_link() {
+    compare(
+        "yangshan-b573 (the paper's guidance)",
+        scenario(None).with_paper_guidance(),
+        Ending::Settles,
+    );
 }
 
 #[test]
@@ -224,11 +227,13 @@ fn default_voyage_with_a_10_hz_gnss_matches_the_frame_link() {
     compare("yangshan-b573, GNSS 10 Hz", s, Ending::Settles);
 }
 
-/// The track-control test routes, flown with the track guidance they were made for
-/// (D-TRK-10).
+/// The track-control test routes (D-TRK-10), flown with the default guidance, track control.
 fn track_scenario(file: &str) -> Scenario {
-    let mut s = scenario(Some(file));
-    s.autopilot.track.guidance_law = autopilot_core::autopilot::GuidanceLaw::Track;
+    let s = scenario(Some(file));
+    assert_eq!(
+        s.autopilot.track.guidance_law,
+        autopilot_core::autopilot::GuidanceLaw::Track
+    );
     s
 }
 
@@ -251,10 +256,12 @@ fn estuary_b573_over_nmea_matches_the_frame_link() {
 }
 
 #[test]
-fn default_voyage_with_track_guidance_over_nmea_matches_the_frame_link() {
-    let mut s = scenario(None);
-    s.autopilot.track.guidance_law = autopilot_core::autopilot::GuidanceLaw::Track;
-    compare("yangshan-b573 (track guidance)", s, Ending::Settles);
+fn default_voyage_over_nmea_matches_the_frame_link() {
+    compare(
+        "yangshan-b573 (track guidance, the default)",
+        scenario(None),
+        Ending::Settles,
+    );
 }
 
 /// A route WPL + RTE cannot carry (a planned turn radius) is refused before the voyage with an

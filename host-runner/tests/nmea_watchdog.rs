@@ -14,7 +14,8 @@ use autopilot_nmea::sentence::Sentence;
 use autopilot_nmea::sentences::Policy;
 use autopilot_nmea::sentences::orders::parse_status;
 use host_runner::link::Link;
-use host_runner::sil::nmea_node::spawn_tcp;
+use host_runner::link::tcp::TcpLink;
+use host_runner::sil::nmea_node::{NodeClock, serve_until_idle};
 
 fn line(body: &str) -> String {
     let x = body.bytes().fold(0u8, |a, b| a ^ b);
@@ -59,7 +60,13 @@ fn the_served_node_sends_the_failsafe_orders_when_the_bus_falls_silent() {
         route,
     )
     .unwrap();
-    let (mut bus, finish) = spawn_tcp("127.0.0.1:0", node, Duration::from_secs(5)).unwrap();
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let address = listener.local_addr().unwrap().to_string();
+    let server = std::thread::spawn(move || {
+        let link = TcpLink::accept(&listener).unwrap();
+        serve_until_idle(link, node, Some(Duration::from_secs(10)), NodeClock::Wall)
+    });
+    let mut bus = TcpLink::connect(&address, Duration::from_secs(5)).unwrap();
     let mut text = String::new();
     for t in 0..4 {
         text += &zda(t);
@@ -76,7 +83,8 @@ fn the_served_node_sends_the_failsafe_orders_when_the_bus_falls_silent() {
     }
     drop(bus);
     // The node's service ends cleanly with the link.
-    finish().unwrap();
+    let node = server.join().unwrap().unwrap();
+    assert_eq!(node.counters().watchdog_trips, 1);
     let text = String::from_utf8_lossy(&got);
     let statuses: Vec<_> = text
         .lines()

@@ -26,10 +26,12 @@ impl Clock {
 
     /// Microseconds since [`Clock::start`]; call at least once per SysTick wrap.
     pub fn now_us(&mut self, counter: &TickCounter) -> u64 {
+        // One reading for both the span and the next start: a second reading would count the
+        // time between the two twice.
         let now = counter.now();
         self.ticks = self
             .ticks
-            .saturating_add(u64::from(counter.ticks_since(self.last)));
+            .saturating_add(u64::from(TickCounter::ticks_between(self.last, now)));
         self.last = now;
         self.ticks / TICKS_PER_US
     }

@@ -41,7 +41,14 @@ impl TickCounter {
     /// one wrap (2^24 ticks, 0.67 s at 25 MHz).
     #[inline(always)]
     pub fn ticks_since(&self, start: u32) -> u32 {
-        start.wrapping_sub(self.now()) & RELOAD
+        Self::ticks_between(start, self.now())
+    }
+
+    /// Ticks from the reading `start` to the later reading `end` (the counter counts down);
+    /// right for spans shorter than one wrap.
+    #[inline(always)]
+    pub fn ticks_between(start: u32, end: u32) -> u32 {
+        start.wrapping_sub(end) & RELOAD
     }
 }
 

@@ -57,7 +57,12 @@ fn run_nmea(a: &ServeArgs, listener: TcpListener, out: &mut dyn Write) -> Result
         let peer = link.peer();
         writeln!(out, "connection from {peer}")?;
         let node = crate::sil::nmea_node::node_for(&scenario).map_err(RunError::Scenario)?;
-        match crate::sil::nmea_node::serve_until_idle(link, node, Some(idle)) {
+        match crate::sil::nmea_node::serve_until_idle(
+            link,
+            node,
+            Some(idle),
+            crate::sil::nmea_node::NodeClock::Wall,
+        ) {
             Ok(node) => {
                 let c = node.counters();
                 writeln!(

@@ -45,26 +45,41 @@ pub fn node_for(scenario: &Scenario) -> Result<NmeaNode, ScenarioError> {
 /// judges the run, sees a failure during the run as missing replies (D-RUN-06), and at the end
 /// of a run a pseudo-terminal reports the closed master as a read error (EIO) or a failed
 /// drain of the last reply, which must not fail a finished run.
+///
+/// The node gets no clock of its own here: the SIL `nmea-*` links run it in lockstep with the
+/// scenario, whose runs must not depend on the wall clock (D-NMEA-27).
 pub fn serve<L: Link>(link: L, node: NmeaNode) -> Result<NmeaNode, SideError> {
-    serve_until_idle(link, node, None)
+    serve_until_idle(link, node, None, NodeClock::None)
+}
+
+/// The clock a served node's watchdog runs on (D-NMEA-27).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NodeClock {
+    /// None: no watchdog (the SIL links).
+    None,
+    /// The wall clock, as a node on a ship's bus (`host-runner serve --nmea`).
+    Wall,
 }
 
 /// As [`serve`], also ending when no byte arrived for `idle` (`host-runner serve --nmea`,
-/// D-RUN-22).
+/// D-RUN-22), with the node's watchdog on `clock`.
 pub fn serve_until_idle<L: Link>(
     mut link: L,
     mut node: NmeaNode,
     idle: Option<Duration>,
+    clock: NodeClock,
 ) -> Result<NmeaNode, SideError> {
     let mut buf = [0u8; 1024];
     let started = std::time::Instant::now();
     let mut last = started;
+    let now_us = || u64::try_from(started.elapsed().as_micros()).unwrap_or(u64::MAX);
     loop {
-        // The node's own clock is this loop's wall clock: a bus that falls silent gets the
-        // failsafe orders (D-NMEA-27), as a node on a ship's bus would give them.
         let mut replies: Vec<Vec<u8>> = Vec::new();
-        let now_us = u64::try_from(started.elapsed().as_micros()).unwrap_or(u64::MAX);
-        node.tick(now_us, &mut |s: &[u8]| replies.push(s.to_vec()));
+        // Before the read (which may wait) and after the bytes it brought, so a step's time on
+        // the watchdog's clock is the time it ran.
+        if clock == NodeClock::Wall {
+            node.tick(now_us(), &mut |s: &[u8]| replies.push(s.to_vec()));
+        }
         let Ok(n) = link.recv(&mut buf, Duration::from_millis(200)) else {
             return Ok(node);
         };
@@ -72,6 +87,9 @@ pub fn serve_until_idle<L: Link>(
             last = std::time::Instant::now();
         } else if idle.is_some_and(|d| last.elapsed() >= d) {
             return Ok(node);
+        }
+        if clock == NodeClock::Wall {
+            node.tick(now_us(), &mut |s: &[u8]| replies.push(s.to_vec()));
         }
         node.receive(buf.get(..n).unwrap_or(&[]), &mut |s: &[u8]| {
             replies.push(s.to_vec())

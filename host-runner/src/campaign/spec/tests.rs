@@ -164,15 +164,16 @@ fn guidance_is_a_fixed_parameter() {
         .unwrap()
         .with_fixed(
             "autopilot.track.guidance_law",
-            toml::Value::String("track".into()),
+            toml::Value::String("paper".into()),
         )
         .unwrap();
     let sc = s
         .scenario_of(&s.sample(0).unwrap(), &ShipCache::default())
         .unwrap();
+    // Not the default (track control): the fixed value reached the voyage's scenario.
     assert_eq!(
         sc.autopilot.track.guidance_law,
-        autopilot_core::autopilot::GuidanceLaw::Track
+        autopilot_core::autopilot::GuidanceLaw::Paper
     );
     let e = CampaignSpec::default_spec()
         .unwrap()
