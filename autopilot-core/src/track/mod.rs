@@ -78,10 +78,11 @@ pub const FEEDFORWARD_RUDDER_FRACTION: f32 = 2.0 / 3.0;
 pub const COURSE_ALARM_SPEED_FRACTION: f32 = 0.25;
 /// Holding is reported within this many ship lengths of the berth at rest.
 pub const HOLD_RADIUS_LPP: f32 = 0.25;
-/// Lateral speed over ground of a re-approach, as a fraction of the transit speed (D-TRK-19):
-/// the rudder has (1/4)² = 6 % of its service lift there, and hard over the ships of D-TRK-17
-/// turn at about a tenth of a degree per second at that speed (B-573 0.11°/s at 1.5 m/s); a
-/// tenth of the transit speed does not steer.
+/// Lateral speed over ground of a re-approach one ship length or more off the track, as a
+/// fraction of the transit speed (D-TRK-19; nearer the track it is scaled by y_e/Δ): the rudder
+/// has (1/4)² = 6 % of its service lift there, and hard over the ships of D-TRK-17 turn at about
+/// a tenth of a degree per second at that speed (B-573 0.11°/s at 1.5 m/s). A tenth of the
+/// transit speed was measured and did not bring the ships back (D-TRK-19).
 pub const REAPPROACH_SPEED_FRACTION: f32 = 0.25;
 /// Largest sideslip through the water used in the course correction, rad (20°; beyond it
 /// the ship is not under way in the sense of a course controller).
@@ -230,6 +231,7 @@ pub struct TrackControl {
     speed_d_mps: Option<f32>,
     astern: bool,
     drift: DriftEstimator,
+    reapproach: bool,
 }
 
 impl TrackControl {
@@ -243,6 +245,7 @@ impl TrackControl {
             speed_d_mps: None,
             astern: false,
             drift: DriftEstimator::new(),
+            reapproach: false,
         }
     }
 
@@ -254,6 +257,7 @@ impl TrackControl {
         self.speed_d_mps = None;
         self.astern = false;
         self.drift = DriftEstimator::new();
+        self.reapproach = false;
     }
 
     /// The planned track.
@@ -369,9 +373,12 @@ impl TrackControl {
         // Re-approach (D-TRK-19): set off the track beyond the hold radius with a wanted water
         // velocity too slow for the rudder (slack water, the wind setting the ship off), the
         // ship would lie with the rudder midships and drift. Come back at the re-approach
-        // speed (in the LOS shape, scaled by y_e/Δ up to Δ), which steers, and let the
-        // stopping profile take the way off again.
-        if math::hypot(w.x, w.y) < steer_speed && y_e.abs() > HOLD_RADIUS_LPP * p.lpp_m {
+        // speed (in the LOS shape, scaled by y_e/Δ up to Δ), which steers, until within half
+        // the hold radius (hysteresis), and let the stopping profile take the way off again.
+        let enter = HOLD_RADIUS_LPP * p.lpp_m;
+        let leave = if self.reapproach { 0.5 * enter } else { enter };
+        self.reapproach = math::hypot(w.x, w.y) < steer_speed && y_e.abs() > leave;
+        if self.reapproach {
             let v_re = REAPPROACH_SPEED_FRACTION * p.transit_speed_mps;
             let v_lat = -math::clamp(y_tot / delta, -1.0, 1.0) * lat_ref.max(v_re);
             v_ground_d = t_p * u_along + n_p * v_lat;
@@ -783,6 +790,34 @@ mod tests {
             (last.speed_water_desired_mps - expected).abs() < 0.05 * expected,
             "{} against {expected}",
             last.speed_water_desired_mps
+        );
+        // Hysteresis: once re-approaching, the ship keeps coming inside the hold radius (at 0.9
+        // of it the LOS-shaped request, v_re·y_e/Δ, still steers; from Δ·u_steer/v_re = 0.2 L
+        // inward it no longer does, and the heading order falls back to the track's course).
+        let r_hold = HOLD_RADIUS_LPP * p.lpp_m;
+        let inside = Measurement {
+            east_m: 0.9 * r_hold,
+            ..m
+        };
+        let mut out = tc.update(&p, &inside, 1.0);
+        for _ in 0..100 {
+            out = tc.update(&p, &inside, 1.0);
+        }
+        let west = -core::f32::consts::FRAC_PI_2;
+        assert!(
+            math::wrap_pi(out.heading_desired_rad - west).abs() < 0.35,
+            "still coming back at 0.9 of the hold radius: ψ_d = {}°",
+            out.heading_desired_rad.to_degrees()
+        );
+        let nearly = Measurement {
+            east_m: 0.4 * r_hold,
+            ..m
+        };
+        let out = tc.update(&p, &nearly, 1.0);
+        assert!(
+            math::wrap_pi(out.heading_desired_rad - core::f32::consts::PI).abs() < 1e-3,
+            "back on the track's course within half the hold radius: {}°",
+            out.heading_desired_rad.to_degrees()
         );
         // Within the hold radius the ordinary hold stays: no re-approach.
         let (mut tc, p, m) = at_rest_off_the_final_leg(0.5 * HOLD_RADIUS_LPP * p.lpp_m);
