@@ -702,22 +702,17 @@ impl AutopilotNode {
         if accepted {
             self.watchdog.fed_at_us = self.watchdog.now_us;
         }
-        match self.watchdog.state {
-            LinkState::Nominal => {}
-            LinkState::Lost | LinkState::Recovering if accepted => {
-                self.watchdog.valid_in_a_row = self.watchdog.valid_in_a_row.saturating_add(1);
-                if self.watchdog.valid_in_a_row < RECOVERY_MEASUREMENTS {
-                    self.watchdog.state = LinkState::Recovering;
-                    let cmd = self.failsafe_command(Some(m.time_us));
-                    return FromAutopilot::Command(cmd.unwrap_or_default());
-                }
-                self.watchdog.state = LinkState::Nominal;
-                self.watchdog.valid_in_a_row = 0;
+        match recovery_step(
+            &mut self.watchdog.state,
+            &mut self.watchdog.valid_in_a_row,
+            accepted,
+        ) {
+            RecoveryStep::Steer => {}
+            RecoveryStep::Recovered => {
                 bump(&mut self.stats.recoveries);
                 self.pending_status |= StatusFlags::LINK_RECOVERED;
             }
-            LinkState::Lost | LinkState::Recovering => {
-                self.watchdog.valid_in_a_row = 0;
+            RecoveryStep::Failsafe => {
                 let cmd = self.failsafe_command(Some(m.time_us));
                 return FromAutopilot::Command(cmd.unwrap_or_default());
             }
@@ -728,6 +723,47 @@ impl AutopilotNode {
         let mut cmd = autopilot.step(Some(m), dt_s);
         cmd.status |= core::mem::take(&mut self.pending_status);
         FromAutopilot::Command(cmd)
+    }
+}
+
+/// What the watchdog makes of one step (D-CORE-11).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RecoveryStep {
+    /// Nominal: steer.
+    Steer,
+    /// The [`RECOVERY_MEASUREMENTS`]-th accepted step in a row after a loss: steer again and say
+    /// so (`StatusFlags::LINK_RECOVERED`).
+    Recovered,
+    /// Lost, or recovering with fewer accepted steps in a row: the failsafe orders.
+    Failsafe,
+}
+
+/// The recovery rule after a loss, shared by the frame node and the NMEA node (D-CORE-11,
+/// D-NMEA-27): [`RECOVERY_MEASUREMENTS`] accepted measurements in a row, each answered with the
+/// failsafe orders until the last; a rejected one starts the count again. Updates `state` and
+/// `valid_in_a_row`.
+pub fn recovery_step(
+    state: &mut LinkState,
+    valid_in_a_row: &mut u16,
+    accepted: bool,
+) -> RecoveryStep {
+    match *state {
+        LinkState::Nominal => RecoveryStep::Steer,
+        LinkState::Lost | LinkState::Recovering if accepted => {
+            *valid_in_a_row = valid_in_a_row.saturating_add(1);
+            if *valid_in_a_row < RECOVERY_MEASUREMENTS {
+                *state = LinkState::Recovering;
+                RecoveryStep::Failsafe
+            } else {
+                *state = LinkState::Nominal;
+                *valid_in_a_row = 0;
+                RecoveryStep::Recovered
+            }
+        }
+        LinkState::Lost | LinkState::Recovering => {
+            *valid_in_a_row = 0;
+            RecoveryStep::Failsafe
+        }
     }
 }
 

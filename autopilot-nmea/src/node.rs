@@ -29,7 +29,8 @@
 //! (its ALF), and again every period while the bus stays silent. The first ZDA after the
 //! silence restarts the control schedule at the next instant after it, so the data held from
 //! before the silence steer nothing; then, as the frame node (D-CORE-11),
-//! [`RECOVERY_MEASUREMENTS`] accepted steps in a row are answered with the failsafe orders until
+//! [`RECOVERY_MEASUREMENTS`](autopilot_core::node::RECOVERY_MEASUREMENTS) accepted steps in a
+//! row are answered with the failsafe orders until
 //! the last, which steers again with `StatusFlags::LINK_RECOVERED`, and the alarm is rectified.
 //! A step whose measurement the autopilot does not accept does not feed the watchdog (dead
 //! sensors on a live bus trip it too). A host that never calls `tick` has no watchdog.
@@ -43,7 +44,7 @@
 use autopilot_core::autopilot::{Autopilot, AutopilotParams, ParamError};
 use autopilot_core::io::{AlarmFlags, Command, Measurement, Mode, StatusFlags, ValidFlags};
 use autopilot_core::link::LinkState;
-use autopilot_core::node::RECOVERY_MEASUREMENTS;
+use autopilot_core::node::{RecoveryStep, recovery_step};
 use autopilot_core::route::Route;
 
 use crate::aggregate::{Aggregator, AggregatorConfig, ConfigError};
@@ -143,7 +144,8 @@ struct Watchdog {
     /// The own-clock time of the last step whose measurement the autopilot accepted.
     fed_at_us: Option<u64>,
     /// Nominal, lost (failsafe orders every period) or recovering (valid steps again, fewer
-    /// than [`RECOVERY_MEASUREMENTS`] in a row: still the failsafe orders).
+    /// than [`RECOVERY_MEASUREMENTS`](autopilot_core::node::RECOVERY_MEASUREMENTS) in a row: still
+    /// the failsafe orders).
     state: LinkState,
     /// Accepted steps in a row since the loss.
     valid_in_a_row: u16,
@@ -500,7 +502,8 @@ impl NmeaNode {
     }
 
     /// The watchdog's state: nominal, lost (the bus fell silent: failsafe orders) or
-    /// recovering (valid steps again, fewer than [`RECOVERY_MEASUREMENTS`] in a row).
+    /// recovering (valid steps again, fewer than
+    /// [`RECOVERY_MEASUREMENTS`](autopilot_core::node::RECOVERY_MEASUREMENTS) in a row).
     pub const fn link_state(&self) -> LinkState {
         self.watchdog.state
     }
@@ -514,29 +517,22 @@ impl NmeaNode {
         }
         // After a loss, RECOVERY_MEASUREMENTS accepted steps in a row before steering again,
         // each answered with the failsafe orders until then (as the frame node, D-CORE-11).
-        let mut recovered = false;
-        match self.watchdog.state {
-            LinkState::Nominal => {}
-            LinkState::Lost | LinkState::Recovering if accepted => {
-                self.watchdog.valid_in_a_row = self.watchdog.valid_in_a_row.saturating_add(1);
-                if self.watchdog.valid_in_a_row < RECOVERY_MEASUREMENTS {
-                    self.watchdog.state = LinkState::Recovering;
-                    bump(&mut self.counters.steps);
-                    self.emit_failsafe(&meas, now_us, tx);
-                    return;
-                }
-                self.watchdog.state = LinkState::Nominal;
-                self.watchdog.valid_in_a_row = 0;
+        let recovered = match recovery_step(
+            &mut self.watchdog.state,
+            &mut self.watchdog.valid_in_a_row,
+            accepted,
+        ) {
+            RecoveryStep::Steer => false,
+            RecoveryStep::Recovered => {
                 bump(&mut self.counters.recoveries);
-                recovered = true;
+                true
             }
-            LinkState::Lost | LinkState::Recovering => {
-                self.watchdog.valid_in_a_row = 0;
+            RecoveryStep::Failsafe => {
                 bump(&mut self.counters.steps);
                 self.emit_failsafe(&meas, now_us, tx);
                 return;
             }
-        }
+        };
         let mut cmd = if self.route_loaded {
             self.autopilot.step(Some(&meas), dt_s)
         } else {
