@@ -151,7 +151,7 @@ pub fn render(s: &mut String, m: &MonteCarlo) {
         let name = if law == "paper" {
             "the paper's (`--guidance paper`)"
         } else {
-            "track control (`--guidance track`)"
+            "track control (the default, `--guidance track`)"
         };
         let reasons: Vec<String> = c
             .stop_reasons
