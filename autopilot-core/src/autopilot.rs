@@ -431,11 +431,15 @@ impl Autopilot {
                     status |= StatusFlags::STERNWAY;
                     (-1.0, 0.0)
                 };
-                math::saturate(
+                let (rudder, sum_saturated) = math::saturate(
                     sign * o.rudder_rad + ff,
                     -p.heading.rudder_limit_rad,
                     p.heading.rudder_limit_rad,
-                )
+                );
+                // The PD saturates on its own (its output is limited before the feed-forward
+                // is added): the order is then at the limit the PD pushes toward.
+                let pd_saturated = o.saturated && rudder.abs() >= p.heading.rudder_limit_rad;
+                (rudder, sum_saturated || pd_saturated)
             }
             Steering::Midships => {
                 self.heading_pd.reset();
@@ -702,6 +706,30 @@ mod tests {
             assert!(c.cross_track_m > 99.0);
             assert!(c.heading_desired_rad < 0.0);
             assert!(c.rudder_order_rad < 0.0);
+        }
+    }
+
+    #[test]
+    fn a_rudder_order_the_heading_loop_drives_to_the_limit_is_reported_saturated() {
+        // On a straight leg (no feed-forward) with the heading 90° off the track, the heading PD
+        // saturates on its own; the status must say so with either law (NMEA ROR reads it).
+        for params in [paper(), track()] {
+            let mut ap = Autopilot::new(params, route()).unwrap();
+            let mut m = meas(1, 1000.0, 0.0, core::f32::consts::FRAC_PI_2, 6.0);
+            m.surge_water_mps = 6.0;
+            let c = ap.step(Some(&m), 1.0);
+            assert_eq!(c.rudder_order_rad, -params.heading.rudder_limit_rad);
+            assert!(
+                c.status.contains(StatusFlags::RUDDER_SATURATED),
+                "{:?}",
+                c.status
+            );
+            // On the track line and course: neither at the limit nor reported.
+            let mut ap = Autopilot::new(params, route()).unwrap();
+            m.heading_rad = 0.0;
+            let c = ap.step(Some(&m), 1.0);
+            assert!(c.rudder_order_rad.abs() < params.heading.rudder_limit_rad);
+            assert!(!c.status.contains(StatusFlags::RUDDER_SATURATED));
         }
     }
 
