@@ -62,15 +62,31 @@ fn starboard_normal(unit: Vector2<f32>) -> Vector2<f32> {
     Vector2::new(-unit.y, unit.x)
 }
 
+/// Unit vector from `a` to `b` (north if they coincide).
+fn unit_between(a: Vector2<f32>, b: Vector2<f32>) -> Vector2<f32> {
+    let d = b - a;
+    let len = math::hypot(d.x, d.y);
+    if len > 0.0 {
+        d / len
+    } else {
+        Vector2::new(1.0, 0.0)
+    }
+}
+
 impl Element {
-    fn line(start: Vector2<f32>, end: Vector2<f32>, s0_m: f32, leg: usize) -> Self {
-        let d = end - start;
-        let length_m = math::hypot(d.x, d.y);
-        let unit = if length_m > 0.0 {
-            d / length_m
-        } else {
-            Vector2::new(1.0, 0.0)
-        };
+    /// The straight part of a leg from `start` to `end`, both on the leg, in the leg's direction
+    /// `unit`. Its length is the distance along the leg, at least 0: where the arcs on both
+    /// sides of a leg share it (each tangent length half the leg) the line has no length, and
+    /// f32 rounding may put `end` a little before `start`; a direction taken from the two points
+    /// would then be reversed (or undefined), and a ship on it would never be handed on.
+    fn line(
+        start: Vector2<f32>,
+        end: Vector2<f32>,
+        unit: Vector2<f32>,
+        s0_m: f32,
+        leg: usize,
+    ) -> Self {
+        let length_m = (end - start).dot(&unit).max(0.0);
         Self {
             start,
             course_rad: math::atan2(unit.y, unit.x),
@@ -187,22 +203,18 @@ impl PlannedTrack {
             Vector2::new(w.north_m, w.east_m)
         });
         for k in 1..n {
-            let Some(w) = wps.get(k) else { break };
+            let (Some(w), Some(w_prev)) = (wps.get(k), wps.get(k - 1)) else {
+                break;
+            };
             let wk = Vector2::new(w.north_m, w.east_m);
+            let unit_in = unit_between(Vector2::new(w_prev.north_m, w_prev.east_m), wk);
             let radius = turn_radius_m(route, k, default_radius_m);
             let turn = turn_at(wps, k).map_or(0.0, |t| t.0);
             if k + 1 < n && radius > 0.0 && turn.abs() >= MIN_TURN_RAD {
                 let half = 0.5 * turn.abs();
                 let tangent = radius * math::sin(half) / math::cos(half);
-                let d = wk - line_start;
-                let len = math::hypot(d.x, d.y);
-                let unit_in = if len > 0.0 {
-                    d / len
-                } else {
-                    Vector2::new(1.0, 0.0)
-                };
                 let a = wk - unit_in * tangent;
-                let line = Element::line(line_start, a, s, k - 1);
+                let line = Element::line(line_start, a, unit_in, s, k - 1);
                 s += line.length_m;
                 let _ = elements.push(line);
                 let sign = if turn > 0.0 { 1.0 } else { -1.0 };
@@ -218,24 +230,17 @@ impl PlannedTrack {
                 };
                 s += arc.length_m;
                 let _ = elements.push(arc);
-                let next = wps
-                    .get(k + 1)
-                    .map_or(wk, |b| Vector2::new(b.north_m, b.east_m));
-                let d_out = next - wk;
-                let len_out = math::hypot(d_out.x, d_out.y);
-                let unit_out = if len_out > 0.0 {
-                    d_out / len_out
-                } else {
-                    unit_in
-                };
+                let unit_out = wps.get(k + 1).map_or(unit_in, |b| {
+                    unit_between(wk, Vector2::new(b.north_m, b.east_m))
+                });
                 line_start = wk + unit_out * tangent;
             } else if k + 1 < n {
-                let line = Element::line(line_start, wk, s, k - 1);
+                let line = Element::line(line_start, wk, unit_in, s, k - 1);
                 s += line.length_m;
                 let _ = elements.push(line);
                 line_start = wk;
             } else {
-                let line = Element::line(line_start, wk, s, k - 1);
+                let line = Element::line(line_start, wk, unit_in, s, k - 1);
                 s += line.length_m;
                 let _ = elements.push(line);
             }
@@ -468,5 +473,46 @@ mod tests {
         assert_eq!(t.curvature_at(0, 1e6), 0.0);
         assert!((t.next_arc_start_m(0).unwrap() - 1500.0).abs() < TOL);
         assert_eq!(t.next_arc_start_m(2), None);
+    }
+
+    /// The route of a generated test case where two turns share the leg between them exactly
+    /// (each arc's tangent length is half the leg), so the line between the arcs has no length.
+    fn shared_leg_route() -> Route {
+        Route::new(&[
+            Waypoint::new(470.9, -3069.8),
+            Waypoint::new(-181.5, -3354.4),
+            Waypoint::new(-922.5, -2847.6),
+            Waypoint::new(-1035.5, -1682.7),
+            Waypoint::new(0.0, 0.0),
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn every_line_runs_along_its_leg_even_where_two_arcs_meet() {
+        // Default radius 1006 m (the S-175's) is reduced to fit: both turns beside the 898 m
+        // leg use half of it. A line element built from its end points could come out with the
+        // reversed course (f32 rounding puts its end before its start), and a ship on it was
+        // never handed on to the next element.
+        let route = shared_leg_route();
+        let t = PlannedTrack::new(&route, 1006.0);
+        let wps = route.waypoints();
+        for e in t.elements().iter().filter(|e| !e.is_arc()) {
+            let (a, b) = (wps[e.leg], wps[e.leg + 1]);
+            let leg_course = math::atan2(b.east_m - a.east_m, b.north_m - a.north_m);
+            assert!(
+                math::wrap_pi(e.course_rad - leg_course).abs() < ANG,
+                "line of leg {}: course {} against the leg's {}",
+                e.leg,
+                e.course_rad,
+                leg_course
+            );
+            assert!(e.length_m >= 0.0);
+        }
+        // The path distances chain: each element starts where the previous one ends.
+        for w in t.elements().windows(2) {
+            assert!((w[1].s0_m - (w[0].s0_m + w[0].length_m)).abs() < 1e-2);
+            assert!((w[0].point_at(w[0].length_m) - w[1].start).norm() < TOL);
+        }
     }
 }
