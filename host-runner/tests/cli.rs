@@ -216,6 +216,16 @@ fn absurd_values_and_bad_fault_fields_are_usage_errors_naming_them() {
         (vec!["berth", "--faults", "drop=0.3,corrupt=2"], "`corrupt`"),
         (vec!["berth", "--faults", "drop=0.3,outage=400"], "`outage`"),
         (vec!["sweep", "--faults", "burst=0.5"], "`burst`"),
+        (vec!["sweep", "--generated", "0"], "--generated"),
+        (
+            vec!["sweep", "--generated", "5", "--grid"],
+            "cannot be used with",
+        ),
+        (vec!["sweep", "--route-seed", "3"], "--generated"),
+        (
+            vec!["sweep", "--generated", "5", "--max-current", "NaN"],
+            "--max-current",
+        ),
         (vec!["berth", "--faults", "lose=0.1"], "`lose`"),
     ] {
         let out = host_runner(&args);
@@ -248,4 +258,54 @@ fn the_faults_flag_runs_a_voyage_with_the_faults_it_names() {
     assert!(missing >= 600, "{json}");
     assert_eq!(json["corrupt_frames_accepted"].as_u64(), Some(0), "{json}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn sweep_on_generated_routes_prints_every_case_and_the_arrivals_by_current() {
+    let out = host_runner(&[
+        "sweep",
+        "--generated",
+        "6",
+        "--route-seed",
+        "3",
+        "--max-current",
+        "1.2",
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.starts_with("| route-"))
+        .collect();
+    assert_eq!(rows.len(), 6, "{stdout}");
+    for (i, row) in rows.iter().enumerate() {
+        assert!(row.starts_with(&format!("| route-{i}-")), "{row}");
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        let legs: usize = cells[2].parse().unwrap();
+        assert!((3..=5).contains(&legs), "{row}");
+        let speed: f64 = cells[3].parse().unwrap();
+        assert!((0.0..=1.2).contains(&speed), "{row}");
+    }
+    // The bands count every case once.
+    let counted: usize = stdout
+        .lines()
+        .filter_map(|l| l.split(" of ").nth(1))
+        .filter_map(|n| n.trim_end_matches(" |").trim().parse::<usize>().ok())
+        .sum();
+    assert_eq!(counted, 6, "{stdout}");
+    // Same seed, same routes.
+    let again = host_runner(&[
+        "sweep",
+        "--generated",
+        "6",
+        "--route-seed",
+        "3",
+        "--max-current",
+        "1.2",
+    ]);
+    assert_eq!(String::from_utf8_lossy(&again.stdout), stdout);
 }

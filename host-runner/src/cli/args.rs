@@ -288,8 +288,20 @@ pub struct SweepArgs {
     pub link: Option<LinkSpec>,
     /// The full grid instead of the paper's cases: calm water, then 0.5, 1.0 and 1.5 m/s
     /// toward each of 0, 45, …, 315° (25 voyages).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "generated")]
     pub grid: bool,
+    /// N voyages on generated routes instead of the paper's cases: 3-5 legs of 4-9 L_pp (the
+    /// final one 9-12 L_pp), course changes of 10-60° either way, the first course and the
+    /// current's direction uniform, its speed uniform up to --max-current (D-TRK-21). The
+    /// scenario gives the ship, the autopilot and the settings; there is no boundary.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    pub generated: Option<u64>,
+    /// Seed of the generated routes: case i is a function of (seed, i) alone.
+    #[arg(long, value_name = "N", default_value_t = 1, requires = "generated")]
+    pub route_seed: u64,
+    /// Fastest current of the generated cases, m/s.
+    #[arg(long, value_name = "MPS", default_value_t = 1.5, value_parser = current_speed, requires = "generated")]
+    pub max_current: f64,
     /// Guidance law of every case (`track` or `paper`; default: the scenario's).
     #[arg(long, value_name = "LAW")]
     pub guidance: Option<GuidanceArg>,

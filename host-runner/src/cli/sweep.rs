@@ -9,6 +9,7 @@ use crate::geometry::compass;
 use crate::link::LinkSpec;
 use crate::record::Summary;
 use crate::scenario::ScenarioError;
+use crate::sil::generated;
 use crate::sil::sweep::{self, SweepCase};
 
 /// `host-runner sweep`; real links are refused, one external autopilot serves one case
@@ -38,6 +39,8 @@ pub fn run(a: &SweepArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
     let cases = if a.grid {
         sweep::grid_cases(&base)
+    } else if let Some(n) = a.generated {
+        generated::generated_cases(&base, n as usize, a.route_seed, a.max_current)
     } else {
         sweep::cases(&base, &a.speeds, &a.directions, a.direction_speed)
     };
@@ -91,6 +94,8 @@ pub fn run(a: &SweepArgs, out: &mut dyn Write) -> Result<(), CliError> {
                 )?,
             }
         }
+    } else if a.generated.is_some() {
+        write!(out, "{}", generated_table(&rows))?;
     } else {
         write!(out, "{}", table(&rows))?;
     }
@@ -136,6 +141,60 @@ pub fn table(rows: &[(SweepCase, Result<Summary, String>)]) -> String {
                 toward
             )),
         }
+    }
+    s
+}
+
+/// Bands of current speed in the summary of generated cases, m/s (upper bounds).
+const CURRENT_BANDS_MPS: [f64; 4] = [0.1, 0.5, 1.0, f64::INFINITY];
+
+/// The table of generated cases (one row per route), then arrivals by band of current speed.
+pub fn generated_table(rows: &[(SweepCase, Result<Summary, String>)]) -> String {
+    let mut s = String::new();
+    s.push_str("Voyages on generated routes (D-TRK-21); track errors of the voyage to the berth, against the planned track.\n\n");
+    s.push_str("| case | legs | V_c (m/s) | toward | track Max XTE (m) | track MAE (m) | arrived | stop reason | duration (s) | final distance (m) |\n");
+    s.push_str("|:---|---:|---:|:---:|---:|---:|:---:|:---|---:|---:|\n");
+    let mut bands = [(0usize, 0usize); CURRENT_BANDS_MPS.len()];
+    for (case, r) in rows {
+        let c = case.scenario.current;
+        let toward = c.toward_rad.to_degrees().rem_euclid(360.0);
+        let legs = case.scenario.waypoints.len().saturating_sub(1);
+        let band = CURRENT_BANDS_MPS
+            .iter()
+            .position(|&hi| c.speed_mps < hi)
+            .unwrap_or(CURRENT_BANDS_MPS.len() - 1);
+        bands[band].1 += 1;
+        match r {
+            Ok(m) => {
+                if m.arrived {
+                    bands[band].0 += 1;
+                }
+                s.push_str(&format!(
+                    "| {} | {legs} | {:.2} | {} ({toward:03.0}°) | {:.2} | {:.2} | {} | {} | {:.0} | {:.0} |\n",
+                    case.label,
+                    c.speed_mps,
+                    compass(toward),
+                    m.track_max_xte_m,
+                    m.track_mae_m,
+                    if m.arrived { "yes" } else { "no" },
+                    m.stop_reason,
+                    m.duration_s,
+                    m.final_distance_to_berth_m,
+                ));
+            }
+            Err(e) => s.push_str(&format!("| {} | {legs} | error: {e} |\n", case.label)),
+        }
+    }
+    s.push_str("\nArrived at rest at the berth, by current speed:\n\n| V_c (m/s) | arrived |\n|---|---:|\n");
+    let mut lo = 0.0;
+    for (hi, (ok, n)) in CURRENT_BANDS_MPS.iter().zip(bands) {
+        let range = if hi.is_finite() {
+            format!("{lo:.1} to {hi:.1}")
+        } else {
+            format!("{lo:.1} and more")
+        };
+        s.push_str(&format!("| {range} | {ok} of {n} |\n"));
+        lo = *hi;
     }
     s
 }

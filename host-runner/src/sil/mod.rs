@@ -4,6 +4,7 @@
 
 pub mod ais;
 pub mod audit;
+pub mod generated;
 pub mod link_loss;
 pub mod nmea_node;
 pub mod nmea_route;

@@ -1,0 +1,90 @@
+//! Track control on generated routes (decision D-TRK-21): 3-5 legs, course changes of 10-60°
+//! either way, final legs in every direction, currents of 0-1.5 m/s toward every direction,
+//! for the B-573 (the default scenario) and the S-175 (`coastal-s175`), nothing set per route.
+//! `host-runner sweep --generated N [--scenario FILE]` prints the same cases.
+//!
+//! Asserted, with the margins stated: every voyage in slack water (under 0.05 m/s) and in a
+//! current of 0.6 m/s or more comes to rest at the berth; no voyage in any current strays
+//! (ends within 1 km of the berth, its voyage to the berth within 12 B of the planned track:
+//! a ship that is never handed on along its planned track, as with a line element of the wrong
+//! course between two arcs that share a leg, ends one of these S-175 voyages 56 km away).
+//! Between those currents the hold has no steerage (D-TRK-21): the counts that berth there are
+//! pinned at the values measured when the floor was set, so losing one fails.
+
+use autopilot_core::autopilot::GuidanceLaw;
+use host_runner::record::StopReason;
+use host_runner::scenario::Scenario;
+use host_runner::sil::{generated, sweep};
+
+/// Seed of the generated routes.
+const SEED: u64 = 1;
+/// Cases per ship.
+const CASES: usize = 300;
+
+fn scenario(file: &str) -> Scenario {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../host-runner/scenarios")
+        .join(file);
+    Scenario::load(&path).unwrap()
+}
+
+/// Runs the generated cases on `base`'s ship and checks the module's claims; `weak_floor` is
+/// the number of voyages in currents of 0.05-0.6 m/s that must still berth.
+fn check(mut base: Scenario, beam_m: f64, weak_floor: usize) {
+    base.autopilot.track.guidance_law = GuidanceLaw::Track;
+    let cases = generated::generated_cases(&base, CASES, SEED, 1.5);
+    let results = sweep::run(&cases, &|| ());
+    let mut failures = Vec::new();
+    let (mut weak, mut weak_berthed) = (0, 0);
+    for (case, r) in cases.iter().zip(results) {
+        let out = r.unwrap();
+        let speed = case.scenario.current.speed_mps;
+        let berthed = out.stop_reason == StopReason::AtRestAtBerth;
+        assert!(
+            out.final_distance_to_berth_m < 1000.0,
+            "{}: ended {:.0} m from the berth",
+            case.label,
+            out.final_distance_to_berth_m
+        );
+        assert!(
+            out.track_metrics.max_xte_m < 12.0 * beam_m,
+            "{}: {:.0} m off the planned track",
+            case.label,
+            out.track_metrics.max_xte_m
+        );
+        if (0.05..0.6).contains(&speed) {
+            weak += 1;
+            weak_berthed += usize::from(berthed);
+        } else if !berthed {
+            failures.push(format!(
+                "{}: {} after {:.0} s, {:.0} m from the berth",
+                case.label,
+                out.stop_reason.as_str(),
+                out.duration_s(),
+                out.final_distance_to_berth_m
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}: {failures:#?}", base.name);
+    eprintln!(
+        "{}: {weak_berthed} of {weak} weak-current voyages berth",
+        base.name
+    );
+    assert!(
+        weak_berthed >= weak_floor,
+        "{}: {weak_berthed} of {weak} voyages in currents of 0.05-0.6 m/s berth (floor {weak_floor})",
+        base.name
+    );
+}
+
+#[test]
+fn b573_berths_on_generated_routes() {
+    // 114 of the 300 cases have 0.05-0.6 m/s; 99 of them berth (measured 2026-12-15).
+    check(Scenario::default_berthing(), 32.2, 99);
+}
+
+#[test]
+fn s175_berths_on_generated_routes() {
+    // 114 of the 300 cases have 0.05-0.6 m/s; 70 of them berth (measured 2026-12-15).
+    check(scenario("coastal-s175.toml"), 25.4, 70);
+}
