@@ -5,9 +5,9 @@
 //!
 //! Asserted, with the margins stated: every voyage in slack water (under 0.05 m/s) and in a
 //! current of 0.6 m/s or more comes to rest at the berth; no voyage in any current strays
-//! (ends within 1 km of the berth, its voyage to the berth within 12 B of the planned track:
-//! a ship that is never handed on along its planned track, as with a line element of the wrong
-//! course between two arcs that share a leg, ends one of these S-175 voyages 56 km away).
+//! (ends within 1 km of the berth, its voyage to the berth within 20 B of the planned track:
+//! bounds well beyond the errors measured, which a ship not handed on along its planned track
+//! exceeds).
 //! Between those currents the hold has no steerage (D-TRK-21): the counts that berth there are
 //! pinned at the values measured when the floor was set, so losing one fails.
 
@@ -33,7 +33,7 @@ fn scenario(file: &str) -> Scenario {
 fn check(mut base: Scenario, beam_m: f64, weak_floor: usize) {
     base.autopilot.track.guidance_law = GuidanceLaw::Track;
     let cases = generated::generated_cases(&base, CASES, SEED, 1.5);
-    let results = sweep::run(&cases, &|| ());
+    let results = sweep::run_figures(&cases, &|| ());
     let mut failures = Vec::new();
     let (mut weak, mut weak_berthed) = (0, 0);
     for (case, r) in cases.iter().zip(results) {
@@ -47,7 +47,7 @@ fn check(mut base: Scenario, beam_m: f64, weak_floor: usize) {
             out.final_distance_to_berth_m
         );
         assert!(
-            out.track_metrics.max_xte_m < 12.0 * beam_m,
+            out.track_metrics.max_xte_m < 20.0 * beam_m,
             "{}: {:.0} m off the planned track",
             case.label,
             out.track_metrics.max_xte_m
@@ -79,12 +79,14 @@ fn check(mut base: Scenario, beam_m: f64, weak_floor: usize) {
 
 #[test]
 fn b573_berths_on_generated_routes() {
-    // 114 of the 300 cases have 0.05-0.6 m/s; 99 of them berth (measured 2026-12-15).
-    check(Scenario::default_berthing(), 32.2, 99);
+    // 125 of the 300 cases have 0.05-0.6 m/s; 113 of them berth (measured 2026-12-15; the
+    // largest deviation from the planned track is 111 m, the farthest end 92 m).
+    check(Scenario::default_berthing(), 32.2, 113);
 }
 
 #[test]
 fn s175_berths_on_generated_routes() {
-    // 114 of the 300 cases have 0.05-0.6 m/s; 70 of them berth (measured 2026-12-15).
-    check(scenario("coastal-s175.toml"), 25.4, 70);
+    // 125 of the 300 cases have 0.05-0.6 m/s; 90 of them berth (measured 2026-12-15; the
+    // largest deviation from the planned track is 285 m, the farthest end 714 m).
+    check(scenario("coastal-s175.toml"), 25.4, 90);
 }

@@ -436,8 +436,9 @@ impl Autopilot {
                     -p.heading.rudder_limit_rad,
                     p.heading.rudder_limit_rad,
                 );
-                // The PD saturates on its own (its output is limited before the feed-forward
-                // is added): the order is then at the limit the PD pushes toward.
+                // The PD limits its own output before the feed-forward is added: at its limit
+                // with no feed-forward (a straight leg, sternway) or one pushing the same way,
+                // the order is at the rudder limit and is reported so.
                 let pd_saturated = o.saturated && rudder.abs() >= p.heading.rudder_limit_rad;
                 (rudder, sum_saturated || pd_saturated)
             }

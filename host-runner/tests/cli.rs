@@ -224,7 +224,20 @@ fn absurd_values_and_bad_fault_fields_are_usage_errors_naming_them() {
         (vec!["sweep", "--route-seed", "3"], "--generated"),
         (
             vec!["sweep", "--generated", "5", "--max-current", "NaN"],
-            "--max-current",
+            "not finite",
+        ),
+        (
+            vec!["sweep", "--generated", "5", "--max-current", "-1"],
+            "must be ≥ 0",
+        ),
+        (
+            vec!["sweep", "--generated", "5", "--max-current", "11"],
+            "at most 10 m/s",
+        ),
+        (vec!["sweep", "--generated", "10001"], "--generated"),
+        (
+            vec!["sweep", "--generated", "5", "--speeds", "0.5"],
+            "cannot be used with",
         ),
         (vec!["berth", "--faults", "lose=0.1"], "`lose`"),
     ] {

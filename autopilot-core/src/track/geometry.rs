@@ -491,12 +491,19 @@ mod tests {
     #[test]
     fn every_line_runs_along_its_leg_even_where_two_arcs_meet() {
         // Default radius 1006 m (the S-175's) is reduced to fit: both turns beside the 898 m
-        // leg use half of it. A line element built from its end points could come out with the
-        // reversed course (f32 rounding puts its end before its start), and a ship on it was
-        // never handed on to the next element.
+        // leg use half of it, so the line between them has no length. Its course must still be
+        // the leg's: a ship projected on a line of another course would never be handed on to
+        // the next element.
         let route = shared_leg_route();
         let t = PlannedTrack::new(&route, 1006.0);
         let wps = route.waypoints();
+        assert!(
+            t.elements()
+                .iter()
+                .any(|e| !e.is_arc() && e.leg == 1 && e.length_m < 0.01),
+            "the case of a line with no length: {:?}",
+            t.elements()
+        );
         for e in t.elements().iter().filter(|e| !e.is_arc()) {
             let (a, b) = (wps[e.leg], wps[e.leg + 1]);
             let leg_course = math::atan2(b.east_m - a.east_m, b.north_m - a.north_m);
@@ -507,12 +514,23 @@ mod tests {
                 e.course_rad,
                 leg_course
             );
-            assert!(e.length_m >= 0.0);
         }
         // The path distances chain: each element starts where the previous one ends.
         for w in t.elements().windows(2) {
             assert!((w[1].s0_m - (w[0].s0_m + w[0].length_m)).abs() < 1e-2);
             assert!((w[0].point_at(w[0].length_m) - w[1].start).norm() < TOL);
         }
+    }
+
+    #[test]
+    fn a_line_whose_end_lies_behind_its_start_has_no_length_and_the_legs_course() {
+        let unit = Vector2::new(-0.8, 0.6);
+        let start = Vector2::new(100.0, 200.0);
+        let e = Element::line(start, start - unit * 1e-3, unit, 0.0, 1);
+        assert_eq!(e.length_m, 0.0);
+        assert!((e.course_rad - math::atan2(0.6, -0.8)).abs() < ANG, "{e:?}");
+        // A ship just beyond it projects past its end, so it is handed on.
+        let p = e.project(start.x + unit.x, start.y + unit.y);
+        assert!(p.along_m >= e.length_m, "{p:?}");
     }
 }

@@ -288,19 +288,21 @@ pub struct SweepArgs {
     pub link: Option<LinkSpec>,
     /// The full grid instead of the paper's cases: calm water, then 0.5, 1.0 and 1.5 m/s
     /// toward each of 0, 45, …, 315° (25 voyages).
-    #[arg(long, conflicts_with = "generated")]
+    #[arg(long, conflicts_with_all = ["generated", "speeds", "directions", "direction_speed"])]
     pub grid: bool,
     /// N voyages on generated routes instead of the paper's cases: 3-5 legs of 4-9 L_pp (the
     /// final one 9-12 L_pp), course changes of 10-60° either way, the first course and the
     /// current's direction uniform, its speed uniform up to --max-current (D-TRK-21). The
     /// scenario gives the ship, the autopilot and the settings; there is no boundary.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    /// Without --out only each voyage's figures are kept; with it, each case's trace and plots.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10_000),
+          conflicts_with_all = ["speeds", "directions", "direction_speed"])]
     pub generated: Option<u64>,
     /// Seed of the generated routes: case i is a function of (seed, i) alone.
-    #[arg(long, value_name = "N", default_value_t = 1, requires = "generated")]
+    #[arg(long, value_name = "SEED", default_value_t = 1, requires = "generated")]
     pub route_seed: u64,
     /// Fastest current of the generated cases, m/s.
-    #[arg(long, value_name = "MPS", default_value_t = 1.5, value_parser = current_speed, requires = "generated")]
+    #[arg(long, value_name = "MPS", default_value_t = 1.5, value_parser = current_speed, requires = "generated", allow_negative_numbers = true)]
     pub max_current: f64,
     /// Guidance law of every case (`track` or `paper`; default: the scenario's).
     #[arg(long, value_name = "LAW")]

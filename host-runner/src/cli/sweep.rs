@@ -53,6 +53,8 @@ pub fn run(a: &SweepArgs, out: &mut dyn Write) -> Result<(), CliError> {
     bar.set_prefix("sweep");
     let results = match &a.out {
         Some(dir) => sweep::run_to(&cases, dir, &|| bar.inc(1)),
+        // Many generated voyages: their figures only, not their rows (D-RUN-65).
+        None if a.generated.is_some() => sweep::run_figures(&cases, &|| bar.inc(1)),
         None => sweep::run(&cases, &|| bar.inc(1)),
     };
     bar.finish_and_clear();
@@ -157,7 +159,7 @@ pub fn generated_table(rows: &[(SweepCase, Result<Summary, String>)]) -> String 
     let mut bands = [(0usize, 0usize); CURRENT_BANDS_MPS.len()];
     for (case, r) in rows {
         let c = case.scenario.current;
-        let toward = c.toward_rad.to_degrees().rem_euclid(360.0);
+        let toward = generated::whole_degrees(c.toward_rad);
         let legs = case.scenario.waypoints.len().saturating_sub(1);
         let band = CURRENT_BANDS_MPS
             .iter()
@@ -170,10 +172,10 @@ pub fn generated_table(rows: &[(SweepCase, Result<Summary, String>)]) -> String 
                     bands[band].0 += 1;
                 }
                 s.push_str(&format!(
-                    "| {} | {legs} | {:.2} | {} ({toward:03.0}°) | {:.2} | {:.2} | {} | {} | {:.0} | {:.0} |\n",
+                    "| {} | {legs} | {:.2} | {} ({toward:03}°) | {:.2} | {:.2} | {} | {} | {:.0} | {:.0} |\n",
                     case.label,
                     c.speed_mps,
-                    compass(toward),
+                    compass(f64::from(toward)),
                     m.track_max_xte_m,
                     m.track_mae_m,
                     if m.arrived { "yes" } else { "no" },

@@ -18,10 +18,12 @@
 //!
 //! The berth (last waypoint) is the origin. The ship starts at the first waypoint making good
 //! the first leg's course at the scenario's speed (crabbed into the current, D-TRK-11); turn
-//! radii are the autopilot's default (D-TRK-02). Legs of at least 4 L give the default turns
-//! room (the B-573's 689 m radius turns 60° with a tangent length of 398 m = 2.3 L); the final
-//! leg is about the stopping distance D_ref = 10 L. There is no boundary: a voyage ends at
-//! the berth or at the time cap, and how far it strayed is in its outcome.
+//! radii are the autopilot's default (D-TRK-02), cut back to fit where a leg is too short for
+//! them, as on a navigator's tight route: a turn may use half of each leg beside it, so on
+//! legs of 4 L the B-573's 689 m radius keeps its size up to a turn of 53° (a tangent length
+//! of 2 L), the S-175's 1006 m up to 38°. The final leg is about the stopping distance
+//! D_ref = 10 L. There is no boundary: a voyage ends at the berth or at the time cap, and how
+//! far it strayed is in its outcome.
 
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -51,7 +53,10 @@ pub fn route_and_current(
     lpp_m: f64,
     max_current_mps: f64,
 ) -> (Vec<WaypointM>, CurrentSpec) {
-    let mut mix = SplitMix64::new(seed ^ index.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    // The seed is hashed before the index is mixed in, so no (seed, i) pair repeats another's
+    // stream for another seed.
+    let hashed = SplitMix64::new(seed).next_u64();
+    let mut mix = SplitMix64::new(hashed.wrapping_add(index.wrapping_mul(0x9E37_79B9_7F4A_7C15)));
     let mut rng = Pcg64Mcg::seed_from_u64(mix.next_u64());
     let legs = rng.random_range(MIN_LEGS..=MAX_LEGS);
     let mut course = rng.random_range(0.0..std::f64::consts::TAU);
@@ -86,6 +91,12 @@ pub fn route_and_current(
     (waypoints, current)
 }
 
+/// A direction in whole degrees, 0 … 359 (359.6° is 0°, not 360°).
+pub fn whole_degrees(rad: f64) -> u16 {
+    // The cast saturates; a finite direction rounds to 0 … 360 and 360 wraps to 0.
+    (rad.to_degrees().rem_euclid(360.0).round() as u16) % 360
+}
+
 /// `n` cases on generated routes (module docs), cases `0..n` of `seed`, on `base`'s ship,
 /// autopilot, speed and settings. Labels: `route-<i>-<speed>-toward-<deg>`.
 pub fn generated_cases(
@@ -110,9 +121,9 @@ pub fn generated_cases(
             // Positions on a chart would be those of the base scenario's origin: none.
             s.geo = None;
             let label = format!(
-                "route-{i}-{:.2}-toward-{:03.0}",
+                "route-{i}-{:.2}-toward-{:03}",
                 current.speed_mps,
-                current.toward_rad.to_degrees().rem_euclid(360.0)
+                whole_degrees(current.toward_rad)
             );
             s.name = format!("{}-{label}", base.name);
             SweepCase { label, scenario: s }
@@ -164,10 +175,23 @@ mod tests {
                 );
             }
         }
-        // Another seed, other routes.
+        // Another seed, other routes; case 1 of one seed is not case 0 of another.
         assert_ne!(
             route_and_current(7, 0, lpp, 1.5),
             route_and_current(8, 0, lpp, 1.5)
         );
+        assert_ne!(
+            route_and_current(0, 1, lpp, 1.5),
+            route_and_current(0x9E37_79B9_7F4A_7C15, 0, lpp, 1.5)
+        );
+    }
+
+    #[test]
+    fn directions_print_in_whole_degrees_below_360() {
+        assert_eq!(whole_degrees(359.6f64.to_radians()), 0);
+        assert_eq!(whole_degrees((-0.4f64).to_radians()), 0);
+        assert_eq!(whole_degrees(90.2f64.to_radians()), 90);
+        assert_eq!(whole_degrees((-90.0f64).to_radians()), 270);
+        assert_eq!(whole_degrees(f64::NAN), 0);
     }
 }

@@ -6,8 +6,8 @@ use rayon::prelude::*;
 
 use std::path::Path;
 
-use crate::record::RunOutcome;
 use crate::record::recorder::{TRACE_FILE, TraceFileError};
+use crate::record::{KeepRows, RunOutcome};
 use crate::scenario::{CurrentSpec, Scenario};
 use crate::sil::session::{RunError, Session, run_scenario};
 
@@ -82,6 +82,22 @@ pub fn run(cases: &[SweepCase], done: &(dyn Fn() + Sync)) -> Vec<Result<RunOutco
         .par_iter()
         .map(|c| {
             let r = run_scenario(&c.scenario);
+            done();
+            r
+        })
+        .collect()
+}
+
+/// As [`run`], keeping only each voyage's figures, not its rows ([`KeepRows::None`]: the
+/// trace is neither kept nor hashed), for sweeps of many voyages.
+pub fn run_figures(
+    cases: &[SweepCase],
+    done: &(dyn Fn() + Sync),
+) -> Vec<Result<RunOutcome, RunError>> {
+    cases
+        .par_iter()
+        .map(|c| {
+            let r = Session::new(&c.scenario).and_then(|s| s.keeping(KeepRows::None).run());
             done();
             r
         })
