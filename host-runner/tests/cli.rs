@@ -275,7 +275,7 @@ fn the_faults_flag_runs_a_voyage_with_the_faults_it_names() {
 
 #[test]
 fn sweep_on_generated_routes_prints_every_case_and_the_arrivals_by_current() {
-    let out = host_runner(&[
+    let args = [
         "sweep",
         "--generated",
         "6",
@@ -283,7 +283,8 @@ fn sweep_on_generated_routes_prints_every_case_and_the_arrivals_by_current() {
         "3",
         "--max-current",
         "1.2",
-    ]);
+    ];
+    let out = host_runner(&args);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         out.status.success(),
@@ -311,14 +312,6 @@ fn sweep_on_generated_routes_prints_every_case_and_the_arrivals_by_current() {
         .sum();
     assert_eq!(counted, 6, "{stdout}");
     // Same seed, same routes.
-    let again = host_runner(&[
-        "sweep",
-        "--generated",
-        "6",
-        "--route-seed",
-        "3",
-        "--max-current",
-        "1.2",
-    ]);
+    let again = host_runner(&args);
     assert_eq!(String::from_utf8_lossy(&again.stdout), stdout);
 }

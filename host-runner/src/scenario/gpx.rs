@@ -48,18 +48,14 @@ pub fn with_route(
     }
     super::route::core_route(&waypoints).map_err(|e| invalid("route", e.to_string()))?;
     let mut s = scenario.clone();
-    s.initial.north_m = waypoints[0].north_m;
-    s.initial.east_m = waypoints[0].east_m;
-    s.initial.heading_rad = (waypoints[1].east_m - waypoints[0].east_m)
-        .atan2(waypoints[1].north_m - waypoints[0].north_m);
-    s.initial.crab_into_current = true;
+    s.waypoints = waypoints;
+    s.start_on_first_leg();
     if !super::boundary_contains(&s.sim.boundary, s.initial.north_m, s.initial.east_m) {
         return Err(invalid(
             "sim.boundary",
             "the GPX route's first point is outside the scenario's boundary",
         ));
     }
-    s.waypoints = waypoints;
     s.geo = Some(geo);
     if let Some(name) = &route.name {
         s.name = format!(

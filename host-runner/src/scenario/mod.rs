@@ -591,6 +591,17 @@ impl Scenario {
     pub fn berth(&self) -> WaypointM {
         self.waypoints[self.waypoints.len() - 1]
     }
+
+    /// The ship starts at the first waypoint making good the first leg's course, crabbed into
+    /// the current (D-TRK-11), as for a route given without a start (`--route`, generated
+    /// routes). At least two waypoints.
+    pub fn start_on_first_leg(&mut self) {
+        let (a, b) = (self.waypoints[0], self.waypoints[1]);
+        self.initial.north_m = a.north_m;
+        self.initial.east_m = a.east_m;
+        self.initial.heading_rad = (b.east_m - a.east_m).atan2(b.north_m - a.north_m);
+        self.initial.crab_into_current = true;
+    }
 }
 
 /// Checks that `ship` can take the wind and the depth: a wind needs the ship file's

@@ -110,12 +110,8 @@ pub fn generated_cases(
         .map(|i| {
             let (waypoints, current) = route_and_current(seed, i, lpp_m, max_current_mps);
             let mut s = base.clone();
-            s.initial.north_m = waypoints[0].north_m;
-            s.initial.east_m = waypoints[0].east_m;
-            s.initial.heading_rad = (waypoints[1].east_m - waypoints[0].east_m)
-                .atan2(waypoints[1].north_m - waypoints[0].north_m);
-            s.initial.crab_into_current = true;
             s.waypoints = waypoints;
+            s.start_on_first_leg();
             s.current = current;
             s.sim.boundary = Boundary::default();
             // Positions on a chart would be those of the base scenario's origin: none.
