@@ -15,7 +15,7 @@
 //!
 //! The heading PD and the speed PI of `control` then act on ψ_d and on the speed **through the
 //! water** u_w,d, with gains from the ship's Nomoto model scheduled with speed
-//! ([`NomotoModel`]). Decisions D-TRK-01 … D-TRK-20 (docs/decisions/track.md) give the choices
+//! ([`NomotoModel`]). Decisions D-TRK-01 … D-TRK-21 (docs/decisions/track.md) give the choices
 //! and their sources.
 //!
 //! # Why one velocity law covers transit, approach and hold
