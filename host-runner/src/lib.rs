@@ -49,6 +49,7 @@
 //! host-runner stop    --ship NAME | --ship-file FILE [--speed MPS] [--json]
 //! host-runner sweep [--scenario FILE] [--speeds 0,0.5,1,1.5] [--directions 0,180,90,270]
 //!                   [--direction-speed 1.0] [--link mem|inproc] [--faults K=V,…] [--seed N] [--out DIR] [--json]
+//!                   [--grid | --generated N [--route-seed S] [--max-current V]] [--guidance track|paper]
 //! host-runner ships [--json]
 //! host-runner serve [--listen 127.0.0.1:5760] [--allow-remote] [--period-ms 1000] [--idle-timeout-s 30]
 //!                   [--faults K=V,…] [--seed N] [--signing-key-hex HEX] [--once]
@@ -83,7 +84,7 @@
 //! | [`link`] | byte links (mem, TCP, serial, QEMU), the fault injector, link counters |
 //! | [`scenario`] | the scenario file, the `[autopilot]` overrides, the core route it builds, the optional `[wind]`, `[water]`, `[sensors]` ([`scenario::environment`]) |
 //! | [`record`] | what a run leaves: trace, tracking metrics (paper eq. 20–23), outcome, summary |
-//! | [`sil`] | the lockstep loop, plant and autopilot sides, the measurement builder and the seeded [`sil::SensorModel`], the random streams, the NMEA sensor suite and node, the in-process peer, a [`sil::Session`] per run, sweeps |
+//! | [`sil`] | the lockstep loop, plant and autopilot sides, the measurement builder and the seeded [`sil::SensorModel`], the random streams, the NMEA sensor suite and node, the in-process peer, a [`sil::Session`] per run, sweeps, generated routes ([`sil::generated`]) |
 //! | [`campaign`] | Monte Carlo campaigns: spec over scenario key paths, counter-based draws, shards, rows, summary |
 //! | [`output`] | files of a run (`trace.csv`, `metrics.json`) and SVG plots |
 //! | [`cli`] | the command line, one file per subcommand |
