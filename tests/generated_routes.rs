@@ -56,13 +56,7 @@ fn check(mut base: Scenario, beam_m: f64, weak_floor: usize) {
             weak += 1;
             weak_berthed += usize::from(berthed);
         } else if !berthed {
-            failures.push(format!(
-                "{}: {} after {:.0} s, {:.0} m from the berth",
-                case.label,
-                out.stop_reason.as_str(),
-                out.duration_s(),
-                out.final_distance_to_berth_m
-            ));
+            failures.push(sil_tests::how_it_ended(&case.label, &out));
         }
     }
     assert!(failures.is_empty(), "{}: {failures:#?}", base.name);

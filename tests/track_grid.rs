@@ -62,13 +62,7 @@ fn check_grid(mut base: Scenario, beam_m: f64, min_meeting_bar: usize, calm_mae_
             );
         }
         if out.stop_reason != StopReason::AtRestAtBerth {
-            failures.push(format!(
-                "{}: {} after {:.0} s, {:.0} m from the berth",
-                case.label,
-                out.stop_reason.as_str(),
-                out.duration_s(),
-                out.final_distance_to_berth_m
-            ));
+            failures.push(sil_tests::how_it_ended(&case.label, &out));
         }
         assert!(
             out.final_distance_to_berth_m <= case.scenario.sim.arrival_radius_m,

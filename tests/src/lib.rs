@@ -18,6 +18,17 @@ pub fn default_with(link: LinkSpec) -> Scenario {
     s
 }
 
+/// How a voyage ended, for a test's failure list: `label: stop reason after T s, D m from the
+/// berth`.
+pub fn how_it_ended(label: &str, out: &host_runner::record::RunOutcome) -> String {
+    format!(
+        "{label}: {} after {:.0} s, {:.0} m from the berth",
+        out.stop_reason.as_str(),
+        out.duration_s(),
+        out.final_distance_to_berth_m
+    )
+}
+
 /// A node with the scenario's control period.
 pub fn node_for(s: &Scenario) -> AutopilotNode {
     let us = (s.sim.dt_s * 1e6).round() as u32;
