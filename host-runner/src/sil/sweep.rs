@@ -9,7 +9,7 @@ use std::path::Path;
 use crate::record::recorder::{TRACE_FILE, TraceFileError};
 use crate::record::{KeepRows, RunOutcome};
 use crate::scenario::{CurrentSpec, Scenario};
-use crate::sil::session::{RunError, Session, run_scenario};
+use crate::sil::session::{RunError, Session};
 
 /// One case of a sweep.
 #[derive(Debug, Clone)]
@@ -78,14 +78,7 @@ pub const GRID_DIRECTIONS_DEG: [f64; 8] = [0.0, 45.0, 90.0, 135.0, 180.0, 225.0,
 /// Runs every case in parallel; `done` is called once per finished case (for a progress bar).
 /// Results come back in the order of `cases`.
 pub fn run(cases: &[SweepCase], done: &(dyn Fn() + Sync)) -> Vec<Result<RunOutcome, RunError>> {
-    cases
-        .par_iter()
-        .map(|c| {
-            let r = run_scenario(&c.scenario);
-            done();
-            r
-        })
-        .collect()
+    run_keeping(cases, KeepRows::Bounded, done)
 }
 
 /// As [`run`], keeping only each voyage's figures, not its rows ([`KeepRows::None`]: the
@@ -94,10 +87,18 @@ pub fn run_figures(
     cases: &[SweepCase],
     done: &(dyn Fn() + Sync),
 ) -> Vec<Result<RunOutcome, RunError>> {
+    run_keeping(cases, KeepRows::None, done)
+}
+
+fn run_keeping(
+    cases: &[SweepCase],
+    keep: KeepRows,
+    done: &(dyn Fn() + Sync),
+) -> Vec<Result<RunOutcome, RunError>> {
     cases
         .par_iter()
         .map(|c| {
-            let r = Session::new(&c.scenario).and_then(|s| s.keeping(KeepRows::None).run());
+            let r = Session::new(&c.scenario).and_then(|s| s.keeping(keep).run());
             done();
             r
         })
