@@ -1,5 +1,5 @@
-//! The autopilot on an NMEA 0183 bus: sentences in; ROR, PRC, HTD, the alerts (ALF, ALC) and
-//! `$PXAPS` out, stepped on the bus's clock (D-NMEA-11); its route from WPL + RTE (D-NMEA-20);
+//! The autopilot on an NMEA 0183 bus: sentences in; ROR, PRC (TRC for a ship with a bow
+//! thruster), HTD, the alerts (ALF, ALC) and `$PXAPS` out, stepped on the bus's clock (D-NMEA-11); its route from WPL + RTE (D-NMEA-20);
 //! its alerts commanded by ACN (D-NMEA-22 … 25). The same code runs in the host runner's
 //! in-process NMEA node and in the firmware's NMEA build.
 //!
@@ -9,7 +9,7 @@
 //!                           ├─ ACN ───► AlertManager ─► ALF (changed) or ARC (refused)
 //!                           └─ other ─► Decoder::parse ─► Aggregator::ingest(.., clock)
 //!  ZDA(τ) with τ past the pending control instant c:
-//!      Aggregator::measurement(c) ─► Autopilot::step ─► ROR, PRC, HTD,
+//!      Aggregator::measurement(c) ─► Autopilot::step ─► ROR, PRC, (TRC), HTD,
 //!      ALF of every alert that changed, ALC when due (every 30 s), $PXAPS ─► tx
 //! ```
 //!
@@ -56,7 +56,7 @@ use crate::sentence::Sentence;
 use crate::sentences::orders::{ControllerStatus, write_status};
 use crate::sentences::{Decoder, Parsed, Policy};
 use crate::writer::alerts::{ALC_MAX_ENTRIES, Alc, Alf, Arc};
-use crate::writer::orders::{Htd, HtdLimits, Prc, Ror, SteeringMode};
+use crate::writer::orders::{Htd, HtdLimits, Prc, Ror, SteeringMode, Trc};
 use crate::writer::route::Txt;
 use crate::writer::{Emit, write};
 
@@ -552,7 +552,7 @@ impl NmeaNode {
         self.emit_step(&cmd, &meas, now_us, tx);
     }
 
-    /// The sentences of a step: ROR, PRC, HTD, the alerts that changed, ALC when due, `$PXAPS`.
+    /// The sentences of a step: ROR, PRC, TRC (a ship with a bow thruster), HTD, the alerts that changed, ALC when due, `$PXAPS`.
     fn emit_step(
         &mut self,
         cmd: &Command,
@@ -564,6 +564,10 @@ impl NmeaNode {
         self.last = Some(cmd);
         self.emit_sentence(&Ror::from_command(&cmd), tx);
         self.emit_sentence(&Prc::from_command(&cmd), tx);
+        if self.autopilot.params().track.bow_thruster_yaw_accel_radps2 > 0.0 {
+            // The bow-thruster order of a ship that has one (D-NMEA-28).
+            self.emit_sentence(&Trc::from_command(&cmd), tx);
+        }
         let htd = self.htd(&cmd, meas);
         self.emit_sentence(&htd, tx);
         let changed = self.alerts.update(cmd.alarms, now_us);

@@ -15,6 +15,10 @@ use autopilot_nmea::sentences::orders::parse_status;
 const ORIGIN: Geodetic = Geodetic::new(30.617, 122.067);
 
 fn node() -> NmeaNode {
+    node_with(AutopilotParams::default())
+}
+
+fn node_with(params: AutopilotParams) -> NmeaNode {
     let route = Route::new(&[Waypoint::new(-3000.0, 0.0), Waypoint::new(0.0, 0.0)]).unwrap();
     NmeaNode::new(
         NodeConfig {
@@ -25,7 +29,7 @@ fn node() -> NmeaNode {
             },
             control_period_us: 1_000_000,
         },
-        AutopilotParams::default(),
+        params,
         route,
     )
     .unwrap()
@@ -118,6 +122,32 @@ fn steps_once_the_clock_passes_the_instant_and_answers_for_it() {
         "the stale heading must reach the core"
     );
     assert_eq!(n.counters().steps, 2);
+}
+
+/// A ship with a bow thruster gets its order in a TRC command after PRC at every step
+/// (D-NMEA-28); the order is the core's, in per cent; a ship without one gets none (above).
+#[test]
+fn a_ship_with_a_bow_thruster_gets_a_trc_command_every_step() {
+    use autopilot_nmea::sentences::orders::parse_trc;
+    let mut params = AutopilotParams::default();
+    params.track.bow_thruster_yaw_accel_radps2 = 1.1e-4;
+    params.track.bow_thruster_time_constant_s = 10.0;
+    params.track.bow_thruster_fade_speed_mps = 2.0;
+    let mut n = node_with(params);
+    feed(&mut n, &zda(0.0));
+    feed(&mut n, &sensors());
+    let replies = feed(&mut n, &zda(0.1));
+    let kinds: Vec<&str> = replies.iter().map(|r| &r[..6]).collect();
+    assert_eq!(
+        &kinds[..4],
+        ["$AGROR", "$AGPRC", "$AGTRC", "$AGHTD"],
+        "{replies:?}"
+    );
+    let trc = parse_trc(&Sentence::parse_line(replies[2].as_bytes()).unwrap()).unwrap();
+    let order = n.last_command().unwrap().bow_thruster_order;
+    assert!((trc.order_fraction().unwrap() - order).abs() <= 0.0005 + 1e-6);
+    assert!(replies[2].starts_with("$AGTRC,1,"), "{}", replies[2]);
+    assert!(replies[2].contains(",P,,V,,B,C*"), "{}", replies[2]);
 }
 
 #[test]

@@ -7,11 +7,13 @@ use autopilot_nmea::field::UtcTime;
 use autopilot_nmea::geo::Geodetic;
 use autopilot_nmea::reader::SentenceReader;
 use autopilot_nmea::sentence::Sentence;
+use autopilot_nmea::sentences::orders::parse_trc;
 use autopilot_nmea::sentences::water::BodySpeed;
 use autopilot_nmea::sentences::{
     DecodeError, Decoder, FixMode, Gga, Hdt, Parsed, Policy, Rmc, Rot, Rpm, RpmSource, Rsa, Ths,
     Vbw, Vhw, Vtg, parse,
 };
+use autopilot_nmea::writer::orders::Trc;
 use autopilot_nmea::writer::{Emit, write};
 use proptest::prelude::*;
 
@@ -142,6 +144,18 @@ proptest! {
         prop_assert!((f64::from(g.longitudinal_mps) - f64::from(u)).abs() <= 0.005 * KNOT + 1e-6);
         prop_assert!((f64::from(g.transverse_mps) - f64::from(v)).abs() <= 0.005 * KNOT + 1e-6);
         prop_assert!(vb.water.is_none());
+    }
+
+    /// The bow-thruster order in TRC (D-NMEA-28): any order in [−1, 1] reads back within the
+    /// 0.1 % the sentence carries; beyond ±1 it is sent as full thrust.
+    #[test]
+    fn trc_round_trip(order in -1.5f32..1.5) {
+        let cmd = autopilot_core::io::Command { bow_thruster_order: order, ..Default::default() };
+        let bytes = emit(&Trc::from_command(&cmd));
+        let sentence = Sentence::parse_line(&bytes).unwrap();
+        let trc = parse_trc(&sentence).unwrap();
+        let back = trc.order_fraction().unwrap();
+        prop_assert!((back - order.clamp(-1.0, 1.0)).abs() <= 0.0005 + 1e-6, "{} → {}", order, back);
     }
 }
 

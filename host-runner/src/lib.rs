@@ -32,8 +32,7 @@
 //! delay, Gilbert–Elliott bursts, timed outages, byte faults, splitting, latency, resets, node
 //! restarts). `nmea-tcp:ADDR` and `nmea-serial:pty|PATH` feed the autopilot IEC 61162-1 (NMEA 0183)
 //! sentences from an emulated sensor suite instead of frames ([`sil::nmea_sensors`],
-//! [`sil::nmea_side`], [`sil::nmea_node`]; a ship with a bow thruster is refused there, TRC being
-//! not implemented); `--nmea-out udp:ADDR` streams own-ship sentences and
+//! [`sil::nmea_side`], [`sil::nmea_node`]; the order of a ship's bow thruster in TRC, D-NMEA-28); `--nmea-out udp:ADDR` streams own-ship sentences and
 //! an AIS report to a chart plotter ([`sil::own_ship`]). On a clean link the SIL trace is bit-identical to the in-process reference
 //! (`tests/sil_equivalence.rs`).
 //!

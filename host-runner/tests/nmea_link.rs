@@ -278,10 +278,8 @@ fn a_route_with_turn_radii_is_refused_for_an_nmea_link() {
     assert!(err.contains("waypoint 1 has a turn radius"), "{err}");
 }
 
-#[test]
-fn a_ship_with_a_bow_thruster_is_refused_on_an_nmea_link_with_the_reason() {
-    // The NMEA link carries no thruster order (D-TRK-22): rather than steer the ship without
-    // its thruster, silently, the run is refused before it starts.
+/// The default scenario with the B-573 variant that has a bow thruster, in a current.
+fn thruster_scenario(speed_mps: f64, toward_deg: f64) -> Scenario {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/yangshan-b573.toml");
     let text = std::fs::read_to_string(&path)
@@ -289,12 +287,63 @@ fn a_ship_with_a_bow_thruster_is_refused_on_an_nmea_link_with_the_reason() {
         .replace("name = \"b573\"", "name = \"b573-bow-thruster\"");
     let mut s = Scenario::from_toml_str(&text, "yangshan with a thruster", None).unwrap();
     assert!(s.autopilot.track.bow_thruster_yaw_accel_radps2 > 0.0);
-    s.link.spec = LinkSpec::NmeaTcp("127.0.0.1:0".into());
-    let e = run_scenario(&s).unwrap_err().to_string();
-    assert!(e.contains("bow thruster") && e.contains("NMEA"), "{e}");
-    // The same ship on the frame link runs.
-    s.link.spec = LinkSpec::Mem;
-    assert!(run_scenario(&s).is_ok());
+    s.current.speed_mps = speed_mps;
+    s.current.toward_rad = toward_deg.to_radians();
+    s
+}
+
+/// The bow-thruster order crosses the NMEA link in TRC (D-NMEA-28): the voyage of the PIL
+/// thruster check (0.3 m/s toward east, where the thruster turns the ship at the berth) over
+/// NMEA matches the frame link within the tolerances, and the thruster is used as much.
+#[test]
+fn a_ship_with_a_bow_thruster_is_steered_over_nmea_with_trc_as_on_the_frame_link() {
+    let s = thruster_scenario(0.3, 90.0);
+    let mut frame_s = s.clone();
+    frame_s.link.spec = LinkSpec::Mem;
+    let mut nmea_s = s.clone();
+    nmea_s.link.spec = LinkSpec::NmeaTcp("127.0.0.1:0".into());
+    let frame = run_scenario(&frame_s).unwrap();
+    let nmea = run_scenario(&nmea_s).unwrap();
+    let hard = |o: &RunOutcome| {
+        o.trace
+            .rows
+            .iter()
+            .filter(|r| r.bow_thruster.is_some_and(|b| b.order.abs() > 0.5))
+            .count()
+    };
+    let (hard_frame, hard_nmea) = (hard(&frame), hard(&nmea));
+    println!("steps above half thrust: frame link {hard_frame}, NMEA {hard_nmea}");
+    assert!(
+        hard_frame > 10,
+        "the check needs a voyage that uses the thruster"
+    );
+    assert!(
+        hard_nmea.abs_diff(hard_frame) * 5 <= hard_frame,
+        "the thruster was used {hard_nmea} steps over NMEA, {hard_frame} on the frame link"
+    );
+    // Every TRC order reached the thruster: the NMEA run's plant followed orders of the same
+    // size as the frame link's at every step, within the 0.1 % of TRC and the voyages' gap.
+    let gap = frame
+        .trace
+        .rows
+        .iter()
+        .zip(&nmea.trace.rows)
+        .map(|(a, b)| (a.bow_thruster.unwrap().order - b.bow_thruster.unwrap().order).abs())
+        .sum::<f64>()
+        / frame.trace.rows.len() as f64;
+    println!("mean |order difference| {gap:.4}");
+    assert!(gap < 0.05, "mean order difference {gap}");
+    compare(
+        "yangshan-b573 with a bow thruster, 0.3 m/s toward E",
+        s,
+        Ending::Settles,
+    );
+}
+
+#[test]
+fn thruster_parameters_for_a_ship_without_one_are_refused_where_they_are_given() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/yangshan-b573.toml");
     // Thruster parameters for a ship without a thruster are refused where they are given.
     let plain = std::fs::read_to_string(&path).unwrap().replace(
         "\n[autopilot]\n",

@@ -14,7 +14,7 @@ use autopilot_nmea::sentences::{Decoder, Parsed, Policy};
 use autopilot_nmea::writer::alerts::{
     Acn, Alc, AlcEntry, AlertCategory, AlertCommand, AlertId, AlertPriority, AlertState, Alf,
 };
-use autopilot_nmea::writer::orders::{Htd, HtdLimits, Prc, Ror};
+use autopilot_nmea::writer::orders::{Htd, HtdLimits, Prc, Ror, Trc};
 use autopilot_nmea::writer::{Emit, write};
 use cortex_m_rt::entry;
 #[cfg(not(feature = "panic-never"))]
@@ -75,6 +75,7 @@ fn main() -> ! {
         let cmd: Command = black_box(Command::default());
         emit(&Ror::from_command(&cmd));
         emit(&Prc::from_command(&cmd));
+        emit(&Trc::from_command(&cmd));
         let limits: HtdLimits = black_box(HtdLimits {
             rudder_limit_rad: 0.6,
             off_heading_limit_rad: 0.2,
@@ -167,6 +168,10 @@ fn bus(bytes: &[u8]) {
             black_box(clock::parse(&s).ok());
             black_box(orders::parse_ror(&s).ok());
             black_box(orders::parse_prc(&s).ok());
+            if let Ok(trc) = orders::parse_trc(&s) {
+                black_box(trc.order_fraction());
+                emit(&trc);
+            }
             if let Ok(st) = orders::parse_status(&s) {
                 let mut out = [0u8; 82];
                 black_box(orders::write_status(&st, &mut out).ok());

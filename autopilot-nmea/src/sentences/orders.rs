@@ -1,5 +1,5 @@
 //! The autopilot's orders read back by the ship side (the steering gear and the engine
-//! control): ROR and PRC, HTD (read by the bridge side), the layouts [`crate::writer::orders`] writes (D-NMEA-04), and the
+//! control): ROR, PRC and TRC, HTD (read by the bridge side), the layouts [`crate::writer::orders`] writes (D-NMEA-04), and the
 //! controller's status sentence `$PXAPS` (D-NMEA-12).
 
 use super::position::take;
@@ -8,7 +8,7 @@ use crate::field;
 use crate::sentence::{Address, Sentence};
 use crate::units::{RPS_PER_RPM, deg_to_rad};
 use crate::writer::orders::{
-    CommandSource, Htd, M_PER_NMI, Prc, Ror, RpmDemand, SteeringMode, TurnMode,
+    CommandSource, Htd, M_PER_NMI, Prc, Ror, RpmDemand, SentenceStatus, SteeringMode, Trc, TurnMode,
 };
 use crate::writer::{Emit, SentenceWriter};
 
@@ -70,13 +70,7 @@ pub fn parse_prc(sentence: &Sentence) -> Result<Prc, Reject> {
         Some(v) if lever_valid => Some(v as f32),
         _ => None,
     };
-    let rpm = match (field::character(rpm_mode, 4)?, field::number(rpm, 3)?) {
-        (Some(b'V') | None, _) => RpmDemand::Invalid,
-        (Some(b'R'), Some(v)) => RpmDemand::RevPerMin(v as f32),
-        (Some(b'P'), Some(v)) => RpmDemand::Percent(v as f32),
-        (Some(b'R' | b'P'), None) => return Err(Reject::new(RejectReason::FieldMissing, 3)),
-        (Some(_), _) => return Err(Reject::new(RejectReason::FieldMalformed, 4)),
-    };
+    let rpm = demand(rpm, rpm_mode, 3)?;
     let pitch_percent = match (field::character(pitch_mode, 6)?, field::number(pitch, 5)?) {
         (Some(b'P'), Some(v)) => Some(v as f32),
         _ => None,
@@ -89,6 +83,74 @@ pub fn parse_prc(sentence: &Sentence) -> Result<Prc, Reject> {
         location: source(field::character(loc, 7)?, 7)?,
         shaft_number: u8::try_from(shaft_number)
             .map_err(|_| Reject::new(RejectReason::OutOfRange, 8))?,
+    })
+}
+
+/// An RPM demand (field `n`) and its mode indicator (field `n + 1`): P per cent, R rev/min,
+/// V (or null) invalid.
+fn demand(value: &[u8], mode: &[u8], n: u8) -> Result<RpmDemand, Reject> {
+    Ok(
+        match (field::character(mode, n + 1)?, field::number(value, n)?) {
+            (Some(b'V') | None, _) => RpmDemand::Invalid,
+            (Some(b'R'), Some(v)) => RpmDemand::RevPerMin(v as f32),
+            (Some(b'P'), Some(v)) => RpmDemand::Percent(v as f32),
+            (Some(b'R' | b'P'), None) => return Err(Reject::new(RejectReason::FieldMissing, n)),
+            (Some(_), _) => return Err(Reject::new(RejectReason::FieldMalformed, n + 1)),
+        },
+    )
+}
+
+/// Largest per-cent demand TRC may carry (the thruster's full thrust).
+pub const TRC_PERCENT_LIMIT: f64 = 100.0;
+
+/// Parses a framed TRC sentence (`$--TRC,x,x.x,a,x.x,a,x.x,a,a`, D-NMEA-28). A per-cent
+/// demand beyond ±100 %, an azimuth outside 0 … 360°, a missing thruster number, operating
+/// location or status flag are refused with the field's number.
+pub fn parse_trc(sentence: &Sentence) -> Result<Trc, Reject> {
+    if sentence.formatter() != Some(*b"TRC") {
+        return Err(Reject::new(RejectReason::Unsupported, 0));
+    }
+    let [
+        number,
+        rpm,
+        rpm_mode,
+        pitch,
+        pitch_mode,
+        azimuth,
+        loc,
+        status,
+    ] = take::<8>(sentence.fields());
+    let thruster_number = field::unsigned(number, 1)?
+        .ok_or(Reject::new(RejectReason::FieldMissing, 1))
+        .and_then(|v| u8::try_from(v).map_err(|_| Reject::new(RejectReason::OutOfRange, 1)))?;
+    let rpm = demand(rpm, rpm_mode, 2)?;
+    if let RpmDemand::Percent(p) = rpm
+        && f64::from(p.abs()) > TRC_PERCENT_LIMIT
+    {
+        return Err(Reject::new(RejectReason::OutOfRange, 2));
+    }
+    let pitch_percent = match (field::character(pitch_mode, 5)?, field::number(pitch, 4)?) {
+        (Some(b'P'), Some(v)) => Some(v as f32),
+        _ => None,
+    };
+    let azimuth_deg = match field::number(azimuth, 6)? {
+        Some(a) if (0.0..360.0).contains(&a) => Some(a as f32),
+        Some(_) => return Err(Reject::new(RejectReason::OutOfRange, 6)),
+        None => None,
+    };
+    let status = match field::character(status, 8)? {
+        Some(b'C') => SentenceStatus::Command,
+        Some(b'R') => SentenceStatus::Report,
+        None => return Err(Reject::new(RejectReason::FieldMissing, 8)),
+        Some(_) => return Err(Reject::new(RejectReason::FieldMalformed, 8)),
+    };
+    Ok(Trc {
+        thruster_number,
+        rpm,
+        pitch_percent,
+        azimuth_deg,
+        location: source(field::character(loc, 7)?, 7)?,
+        status,
     })
 }
 
@@ -369,6 +431,75 @@ mod tests {
             (st.heading_desired_rad - cmd.heading_desired_rad).abs()
                 <= 0.005f32.to_radians() + 1e-6
         );
+    }
+
+    #[test]
+    fn trc_carries_the_bow_thruster_order_in_per_cent_to_starboard() {
+        let mut buf = [0u8; 82];
+        for (order, text) in [
+            (0.4567f32, "$AGTRC,1,45.7,P,,V,,B,C*"),
+            (-1.0, "$AGTRC,1,-100.0,P,,V,,B,C*"),
+            (0.0, "$AGTRC,1,0.0,P,,V,,B,C*"),
+        ] {
+            let cmd = Command {
+                bow_thruster_order: order,
+                ..Command::default()
+            };
+            let n = write(*b"AG", &Trc::from_command(&cmd), &mut buf).unwrap();
+            let written = core::str::from_utf8(&buf[..n]).unwrap();
+            assert!(written.starts_with(text), "{written}");
+            let trc = parse_trc(&line(&buf[..n])).unwrap();
+            let back = trc.order_fraction().unwrap();
+            assert!((back - order).abs() <= 0.0005 + 1e-6, "{order} → {back}");
+            assert_eq!(trc.thruster_number, 1);
+            assert_eq!((trc.pitch_percent, trc.azimuth_deg), (None, None));
+        }
+        // A non-finite order is no demand (V), and no order for the thruster.
+        let cmd = Command {
+            bow_thruster_order: f32::NAN,
+            ..Command::default()
+        };
+        let n = write(*b"AG", &Trc::from_command(&cmd), &mut buf).unwrap();
+        assert!(buf[..n].starts_with(b"$AGTRC,1,,V,,V,,B,C*"));
+        assert_eq!(parse_trc(&line(&buf[..n])).unwrap().order_fraction(), None);
+    }
+
+    #[test]
+    fn trc_reports_and_bad_fields_are_no_orders() {
+        let with_checksum = |body: &str| {
+            let sum = body.bytes().skip(1).fold(0u8, |a, b| a ^ b);
+            let mut s = [0u8; 82];
+            let text = std::format!("{body}*{sum:02X}");
+            s[..text.len()].copy_from_slice(text.as_bytes());
+            Sentence::parse_line(&s[..text.len()]).unwrap()
+        };
+        // A status report (R) and a demand in rev/min are not per-cent commands.
+        let report = parse_trc(&with_checksum("$AGTRC,1,20.0,P,,V,,B,R")).unwrap();
+        assert_eq!(report.status, SentenceStatus::Report);
+        assert_eq!(report.order_fraction(), None);
+        let rpm = parse_trc(&with_checksum("$AGTRC,1,300.0,R,,V,,B,C")).unwrap();
+        assert_eq!(rpm.rpm, RpmDemand::RevPerMin(300.0));
+        assert_eq!(rpm.order_fraction(), None);
+        // An azimuth thruster's direction is read.
+        let az = parse_trc(&with_checksum("$AGTRC,2,50.0,P,10.0,P,270.5,P,C")).unwrap();
+        assert_eq!(az.azimuth_deg, Some(270.5));
+        assert_eq!(az.pitch_percent, Some(10.0));
+        assert_eq!(az.location, CommandSource::PortWing);
+        for (body, field) in [
+            ("$AGTRC,,20.0,P,,V,,B,C", 1),
+            ("$AGTRC,300,20.0,P,,V,,B,C", 1),
+            ("$AGTRC,1,120.0,P,,V,,B,C", 2),
+            ("$AGTRC,1,20.0,X,,V,,B,C", 3),
+            ("$AGTRC,1,,P,,V,,B,C", 2),
+            ("$AGTRC,1,20.0,P,,V,360.0,B,C", 6),
+            ("$AGTRC,1,20.0,P,,V,,,C", 7),
+            ("$AGTRC,1,20.0,P,,V,,B,", 8),
+            ("$AGTRC,1,20.0,P,,V,,B,X", 8),
+        ] {
+            let e = parse_trc(&with_checksum(body)).unwrap_err();
+            assert_eq!(e.field, field, "{body}: {e:?}");
+        }
+        assert!(parse_trc(&with_checksum("$AGROR,,V,,V,B")).is_err());
     }
 
     #[test]

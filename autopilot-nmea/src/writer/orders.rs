@@ -1,7 +1,6 @@
 //! The autopilot's orders and controller state: ROR (rudder order), PRC (propulsion remote
-//! control, the shaft-speed order), HTD (heading/track control data). TRC (thruster control) is
-//! not implemented: the host refuses a ship with a bow thruster on the NMEA link instead of
-//! steering it without its thruster (D-TRK-22).
+//! control, the shaft-speed order), TRC (thruster control, the bow-thruster order of a ship that
+//! has one, D-NMEA-28), HTD (heading/track control data).
 
 use autopilot_core::io::{Command, Mode, StatusFlags};
 
@@ -142,20 +141,7 @@ impl Emit for Prc {
     fn fields(&self, w: &mut SentenceWriter<'_>) {
         w.opt_fixed(self.lever_percent.map(f64::from), 1);
         w.status(self.lever_percent.is_some());
-        match self.rpm {
-            RpmDemand::Percent(p) => {
-                w.fixed(f64::from(p), 1);
-                w.char(b'P');
-            }
-            RpmDemand::RevPerMin(r) => {
-                w.fixed(f64::from(r), 1);
-                w.char(b'R');
-            }
-            RpmDemand::Invalid => {
-                w.null();
-                w.char(b'V');
-            }
-        }
+        write_demand(w, self.rpm);
         match self.pitch_percent {
             Some(p) => {
                 w.fixed(f64::from(p), 1);
@@ -168,6 +154,123 @@ impl Emit for Prc {
         }
         w.char(self.location.to_char());
         w.uint(u32::from(self.shaft_number), 1);
+    }
+}
+
+/// Number of the bow thruster in TRC field 1 (odd numbers are bow thrusters, even ones stern
+/// thrusters; a ship with one bow thruster calls it 1).
+pub const BOW_THRUSTER_NUMBER: u8 = 1;
+
+/// What a TRC sentence is (field 8, the sentence status flag).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SentenceStatus {
+    /// `C`: a command to change the settings.
+    Command,
+    /// `R`: a report of the present settings (the reply to a query); not a command.
+    Report,
+}
+
+/// TRC, thruster control data.
+///
+/// `$--TRC,x,x.x,a,x.x,a,x.x,a,a*hh`: 1 number of the thruster (odd bow, even stern), 2 RPM
+/// demand value, "−" = port, 3 RPM mode indicator (P per cent of the maximum, R rev/min,
+/// V invalid), 4 pitch demand value, "−" = port, 5 pitch mode indicator (P per cent, D degrees,
+/// V invalid), 6 azimuth demand, degrees 0 … 359.9 (null for a tunnel thruster), 7 operating
+/// location (B/P/S/C/E/W), 8 sentence status flag (C command, R status report). NMEA 0183
+/// v4.0+ / IEC 61162-1 ed. 4+ layout (D-NMEA-04, D-NMEA-28).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trc {
+    /// Thruster number.
+    pub thruster_number: u8,
+    /// The demand: per cent of full thrust, positive to starboard, for a fixed-pitch tunnel
+    /// thruster whose speed sets the thrust.
+    pub rpm: RpmDemand,
+    /// Pitch demand, % (`None` for a fixed-pitch thruster: mode V).
+    pub pitch_percent: Option<f32>,
+    /// Azimuth demand, degrees (`None` for a tunnel thruster).
+    pub azimuth_deg: Option<f32>,
+    /// Operating location.
+    pub location: CommandSource,
+    /// Command or report.
+    pub status: SentenceStatus,
+}
+
+impl Trc {
+    /// The bow-thruster order of an autopilot command: per cent of full thrust, "−" = port
+    /// (the core's order is a fraction, positive pushing the bow to starboard), as a command
+    /// from the bridge. A non-finite order is sent as invalid (V), which the thruster control
+    /// takes as no thrust.
+    pub fn from_command(cmd: &Command) -> Trc {
+        let rpm = if cmd.bow_thruster_order.is_finite() {
+            RpmDemand::Percent(100.0 * cmd.bow_thruster_order.clamp(-1.0, 1.0))
+        } else {
+            RpmDemand::Invalid
+        };
+        Trc {
+            thruster_number: BOW_THRUSTER_NUMBER,
+            rpm,
+            pitch_percent: None,
+            azimuth_deg: None,
+            location: CommandSource::Bridge,
+            status: SentenceStatus::Command,
+        }
+    }
+
+    /// The thrust order as a fraction of full thrust (positive to starboard), if this is a
+    /// command in per cent; `None` for a report, an invalid demand or one in rev/min (the
+    /// thruster's rev/min at full thrust is not known here).
+    pub fn order_fraction(&self) -> Option<f32> {
+        match (self.status, self.rpm) {
+            (SentenceStatus::Command, RpmDemand::Percent(p)) if p.is_finite() => {
+                Some((p / 100.0).clamp(-1.0, 1.0))
+            }
+            _ => None,
+        }
+    }
+}
+
+impl Emit for Trc {
+    const FORMATTER: [u8; 3] = *b"TRC";
+    fn fields(&self, w: &mut SentenceWriter<'_>) {
+        w.uint(u32::from(self.thruster_number), 1);
+        write_demand(w, self.rpm);
+        match self.pitch_percent {
+            Some(p) => {
+                w.fixed(f64::from(p), 1);
+                w.char(b'P');
+            }
+            None => {
+                w.null();
+                w.char(b'V');
+            }
+        }
+        match self.azimuth_deg {
+            Some(a) => w.bearing_deg(f64::from(a), 1, 3),
+            None => w.null(),
+        }
+        w.char(self.location.to_char());
+        w.char(match self.status {
+            SentenceStatus::Command => b'C',
+            SentenceStatus::Report => b'R',
+        });
+    }
+}
+
+/// An RPM demand and its mode indicator (PRC fields 3-4, TRC fields 2-3).
+fn write_demand(w: &mut SentenceWriter<'_>, demand: RpmDemand) {
+    match demand {
+        RpmDemand::Percent(p) => {
+            w.fixed(f64::from(p), 1);
+            w.char(b'P');
+        }
+        RpmDemand::RevPerMin(r) => {
+            w.fixed(f64::from(r), 1);
+            w.char(b'R');
+        }
+        RpmDemand::Invalid => {
+            w.null();
+            w.char(b'V');
+        }
     }
 }
 

@@ -16,28 +16,11 @@ use super::side::SideError;
 use crate::link::{Link, LinkError, SerialLink, TcpLink};
 use crate::scenario::{Scenario, ScenarioError};
 
-/// Refuses a scenario whose ship has a bow thruster for the NMEA path (D-TRK-22): the NMEA
-/// node writes no thruster order (TRC is not implemented), so the ship would be steered without
-/// its thruster, silently. (A scenario gives thruster parameters only to a ship with a
-/// `[bow_thruster]`, `Scenario::from_toml_str`.)
-pub fn refuse_bow_thruster_on_nmea(scenario: &Scenario) -> Result<(), ScenarioError> {
-    if scenario.autopilot.track.bow_thruster_yaw_accel_radps2 > 0.0 {
-        return Err(ScenarioError::Invalid {
-            field: "ship".into(),
-            reason: "the ship has a bow thruster, and the NMEA link carries no thruster order \
-                     (TRC is not implemented); use a binary link (mem, inproc, tcp, serial, qemu)"
-                .into(),
-        });
-    }
-    Ok(())
-}
-
 /// The node of a scenario: its autopilot parameters, the local frame about its `[geo]
 /// origin`, simulator data accepted (the emulated sensors say `S`, D-NMEA-03), the default age
 /// limits (D-NMEA-07) and the scenario's control period. It has no route: the ship's side
 /// sends it as WPL + RTE (D-RUN-61).
 pub fn node_for(scenario: &Scenario) -> Result<NmeaNode, ScenarioError> {
-    refuse_bow_thruster_on_nmea(scenario)?;
     let geo = scenario.geo.as_ref().ok_or_else(|| ScenarioError::Invalid {
         field: "geo.origin".into(),
         reason: "an NMEA link needs the scenario's geographic origin ([geo] origin = { lat_deg, lon_deg })".into(),

@@ -1,9 +1,10 @@
 //! The ship's end of an NMEA 0183 link (D-RUN-44): at the start the route goes to the
 //! autopilot as WPL + RTE and its TXT answer is awaited (D-RUN-61); every control period the
 //! emulated sensor suite ([`super::sensors`]) sends its sentences, the autopilot answers with
-//! ROR (rudder order), PRC (shaft order), HTD (its controller state), ALF for every alert that
-//! changed, ALC every 30 s and `$PXAPS` (its state), and the steering gear and engine control
-//! take the orders from ROR and PRC only. The bridge's view of the alerts (raised per alert,
+//! ROR (rudder order), PRC (shaft order), TRC for a ship with a bow thruster (its order,
+//! D-NMEA-28), HTD (its controller state), ALF for every alert that changed, ALC every 30 s and
+//! `$PXAPS` (its state), and the steering gear, the engine control and the thruster control
+//! take the orders from ROR, PRC and TRC only. The bridge's view of the alerts (raised per alert,
 //! from ALF) is what the run reports as its alarm counts (D-RUN-60).
 //!
 //! One period, for the control instant t_k (ticks τ are the sensors' sample times, see
@@ -16,8 +17,9 @@
 //! ```
 //!
 //! A ROR whose order status is V (the core's failsafe) is taken as midships, the order the
-//! core gives in failsafe; a reply without a ROR or a PRC with a rev/min demand counts as
-//! missing, and the plant holds the last orders (D-RUN-06).
+//! core gives in failsafe; a reply without a ROR or a PRC with a rev/min demand, or (for a ship
+//! with a bow thruster) without a TRC command in per cent, counts as missing, and the plant
+//! holds the last orders (D-RUN-06).
 
 use std::time::{Duration, Instant};
 
@@ -29,9 +31,10 @@ use autopilot_nmea::node::ROUTE_TEXT_ID;
 use autopilot_nmea::reader::SentenceReader;
 use autopilot_nmea::sentence::Sentence;
 use autopilot_nmea::sentences::alert::{parse_alc, parse_alf};
-use autopilot_nmea::sentences::orders::{parse_htd, parse_prc, parse_ror, parse_status};
+use autopilot_nmea::sentences::orders::{parse_htd, parse_prc, parse_ror, parse_status, parse_trc};
 use autopilot_nmea::sentences::route::parse_txt;
 use autopilot_nmea::writer::alerts::{AlertId, AlertState};
+use autopilot_nmea::writer::orders::{RpmDemand, SentenceStatus};
 
 use super::nmea_sensors::{SensorError, SensorSuite, interpolate};
 use super::side::{AutopilotSide, SideError};
@@ -55,6 +58,8 @@ pub struct NmeaSide<L: Link> {
     stats: LinkStats,
     ror: Option<f32>,
     prc: Option<f32>,
+    trc: Option<f32>,
+    bow_thruster: bool,
     bytes_sent: u64,
     finisher: Option<Finisher>,
     route: Option<Vec<u8>>,
@@ -115,6 +120,8 @@ impl<L: Link> NmeaSide<L> {
             stats: LinkStats::default(),
             ror: None,
             prc: None,
+            trc: None,
+            bow_thruster: false,
             bytes_sent: 0,
             finisher,
             route: None,
@@ -124,6 +131,13 @@ impl<L: Link> NmeaSide<L> {
             alc_listed: 0,
             status_alarms: AlarmFlags::empty(),
         }
+    }
+
+    /// The ship has a bow thruster: every reply must carry its order in a TRC command
+    /// (D-NMEA-28), else it counts as missing.
+    pub fn with_bow_thruster(mut self, has_one: bool) -> Self {
+        self.bow_thruster = has_one;
+        self
     }
 
     /// Sends `sentences` (the route as WPL + RTE, [`super::nmea_route`]) before the first
@@ -293,8 +307,17 @@ impl<L: Link> NmeaSide<L> {
                     self.ror = Some(r.starboard_rad.unwrap_or(0.0));
                 } else if let Ok(p) = parse_prc(&sentence) {
                     self.prc = p.shaft_rps();
+                } else if let Ok(t) = parse_trc(&sentence) {
+                    // The bow thruster (an odd number) takes a command in per cent; an invalid
+                    // demand (V) stops it; a report, or a demand in rev/min, is no order.
+                    if t.thruster_number % 2 == 1 && t.status == SentenceStatus::Command {
+                        self.trc = match t.rpm {
+                            RpmDemand::Invalid => Some(0.0),
+                            _ => t.order_fraction(),
+                        };
+                    }
                 } else if let Ok(st) = parse_status(&sentence) {
-                    let (ror, prc) = (self.ror.take(), self.prc.take());
+                    let (ror, prc, trc) = (self.ror.take(), self.prc.take(), self.trc.take());
                     if st.time_us != t_us {
                         self.stats.replies_stale += 1;
                         continue;
@@ -313,6 +336,9 @@ impl<L: Link> NmeaSide<L> {
                     let (Some(rudder), Some(shaft)) = (ror, prc) else {
                         continue;
                     };
+                    if self.bow_thruster && trc.is_none() {
+                        continue;
+                    }
                     return Ok(Some(Command {
                         time_us: st.time_us,
                         rudder_order_rad: rudder,
@@ -326,9 +352,7 @@ impl<L: Link> NmeaSide<L> {
                         alarms: AlarmFlags::from_bits_retain(st.alarms),
                         current_north_mps: st.current_north_mps,
                         current_east_mps: st.current_east_mps,
-                        // The NMEA link carries no thruster order; a ship with a bow thruster
-                        // is refused on it (D-TRK-22).
-                        bow_thruster_order: 0.0,
+                        bow_thruster_order: trc.unwrap_or(0.0),
                     }));
                 } else if !self.observe(&sentence) {
                     self.stats.host_frames_rejected += 1;

@@ -26,7 +26,7 @@ use plant_sim::{Current, InitialConditions, Simulator};
 
 use autopilot_core::route::Route;
 
-use super::nmea_node::{node_for, refuse_bow_thruster_on_nmea, spawn_pty, spawn_tcp};
+use super::nmea_node::{node_for, spawn_pty, spawn_tcp};
 use super::nmea_route::route_sentences;
 use super::nmea_sensors::SensorSuite;
 use super::nmea_side::{Finisher, NmeaSide};
@@ -295,15 +295,15 @@ impl<'a> Session<'a> {
         finisher: Option<Finisher>,
         out: Option<OwnShipOut>,
     ) -> Result<RunOutcome, RunError> {
-        refuse_bow_thruster_on_nmea(self.scenario)?;
         let link = FaultInjector::new(link, self.scenario.link.faults, self.scenario.sim.seed);
         let frame = self.geo_frame("an NMEA link")?;
         let route = route_sentences(&self.route, &frame).map_err(|e| ScenarioError::Invalid {
             field: "route.waypoints".into(),
             reason: e.to_string(),
         })?;
-        let mut side =
-            NmeaSide::new(link, self.sensor_suite()?, self.timeout(), finisher).with_route(route);
+        let mut side = NmeaSide::new(link, self.sensor_suite()?, self.timeout(), finisher)
+            .with_route(route)
+            .with_bow_thruster(self.scenario.autopilot.track.bow_thruster_yaw_accel_radps2 > 0.0);
         self.drive(&mut side, out)
     }
 
@@ -349,7 +349,6 @@ impl<'a> Session<'a> {
         {
             LinkSpec::InProcess => return self.run_in_process_observed(out),
             LinkSpec::NmeaTcp(addr) => {
-                refuse_bow_thruster_on_nmea(scenario)?;
                 let node = node_for(scenario)?;
                 let (link, finisher) = spawn_tcp(addr, node, self.timeout())?;
                 return self.run_nmea_over(link, Some(finisher), out);
@@ -360,7 +359,6 @@ impl<'a> Session<'a> {
             }
             LinkSpec::NmeaSerial { path, baud } => {
                 if path == "pty" {
-                    refuse_bow_thruster_on_nmea(scenario)?;
                     let node = node_for(scenario)?;
                     let (link, finisher) = spawn_pty(node)?;
                     return self.run_nmea_over(link, Some(finisher), out);
