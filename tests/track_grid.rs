@@ -7,7 +7,8 @@
 //! The routes: the default Yangshan channel (B-573, final leg due south), `coastal-s175`
 //! (S-175, turns of 60°, 45°, 60°, final leg toward north-east) and `estuary-b573` (B-573,
 //! turns of 50°, 55°, 40°, final leg toward north-west). `host-runner sweep --grid --guidance
-//! track [--scenario FILE]` prints the tracking errors of every case.
+//! track [--scenario FILE]` prints the tracking errors of every case. The same grids are flown
+//! with the ships' bow-thruster variants (D-TRK-22).
 
 use autopilot_core::autopilot::GuidanceLaw;
 use host_runner::record::StopReason;
@@ -115,4 +116,41 @@ fn stemming_the_current_meets_the_papers_tracking_bar() {
         );
         assert!(m.mae_m < 0.1 * 32.2, "{speed} m/s: MAE {}", m.mae_m);
     }
+}
+
+/// `file` with its ship replaced by the embedded variant of it that has a bow thruster
+/// (D-PLANT-68); the autopilot is commissioned for that ship, thruster included (D-TRK-22).
+fn with_bow_thruster(file: &str) -> Scenario {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../host-runner/scenarios")
+        .join(file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (plain, variant) = [
+        ("name = \"b573\"", "name = \"b573-bow-thruster\""),
+        (
+            "name = \"s175-kijima\"",
+            "name = \"s175-kijima-bow-thruster\"",
+        ),
+    ]
+    .into_iter()
+    .find(|(plain, _)| text.contains(plain))
+    .unwrap();
+    let s = Scenario::from_toml_str(&text.replacen(plain, variant, 1), file, None).unwrap();
+    assert!(
+        s.autopilot.track.bow_thruster_yaw_accel_radps2 > 0.0,
+        "{file}: the variant must be commissioned with its thruster"
+    );
+    s
+}
+
+/// The same three grids with the ships' bow-thruster variants: every case still arrives, and
+/// the floors are the counts measured (D-TRK-22: 11 / 5 / 11 of 25; the default route's two
+/// head-current cases at 1.0 m/s toward NE and NW miss the MAE bar by 0.2–0.6 m with the
+/// thruster). In calm water the track errors move by at most 0.1 m (the thruster acts only
+/// below its fade speed and is off at rest in slack water).
+#[test]
+fn the_bow_thruster_variants_berth_in_every_current_of_the_grid() {
+    check_grid(with_bow_thruster("yangshan-b573.toml"), 32.2, 11, 0.1);
+    check_grid(with_bow_thruster("coastal-s175.toml"), 25.4, 5, 0.12);
+    check_grid(with_bow_thruster("estuary-b573.toml"), 32.2, 11, 0.1);
 }
