@@ -69,7 +69,7 @@ prove() {
 prove step-proof "the control step alone"
 prove autopilot "the whole firmware: framing, session and step"
 prove autopilot "the whole firmware, micromath backend" micromath
-prove autopilot-nmea "the NMEA build: sentence reader, aggregator, ZDA clock, route exchange, step, alerts, ROR/PRC/HTD/ALF/ALC writers" nmea
+prove autopilot-nmea "the NMEA build: sentence reader, aggregator, ZDA clock, route exchange, step, alerts, ROR/PRC/TRC/HTD/ALF/ALC writers" nmea
 
 echo "panic-free: control: the autopilot build with one deliberate panicking branch must not link"
 if cargo build --locked --release --bin autopilot --features panic-never,panic-never-canary \

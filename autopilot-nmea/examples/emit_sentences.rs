@@ -15,7 +15,7 @@ use autopilot_nmea::sentences::{
 use autopilot_nmea::writer::alerts::{
     Acn, Alc, AlcEntry, AlertCategory, AlertCommand, AlertId, AlertPriority, AlertState, Alf, Arc,
 };
-use autopilot_nmea::writer::orders::{Htd, HtdLimits, Prc, Ror};
+use autopilot_nmea::writer::orders::{Htd, HtdLimits, Prc, Ror, Trc};
 use autopilot_nmea::writer::route::{RouteMode, Rte, Txt, Wpl};
 use autopilot_nmea::writer::{Emit, talker, write};
 
@@ -235,6 +235,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         emit(&mut lines, talker::AUTOPILOT, &Ror::from_command(&cmd))?;
         emit(&mut lines, talker::AUTOPILOT, &Prc::from_command(&cmd))?;
+        // The bow-thruster order (D-NMEA-28): −100 … 100 % in 1 % steps, and a non-finite one
+        // (mode V) now and then.
+        let thruster = if i % 23 == 0 {
+            f32::NAN
+        } else {
+            ((i * 37) % 201) as f32 / 100.0 - 1.0
+        };
+        emit(
+            &mut lines,
+            talker::AUTOPILOT,
+            &Trc::from_command(&Command {
+                bow_thruster_order: thruster,
+                ..cmd
+            }),
+        )?;
         // The bus clock and the controller's status (D-NMEA-11, D-NMEA-12).
         let unix_us = 1_780_272_000_000_000u64 + u64::from(i) * 3_723_450_000;
         let zda = autopilot_nmea::sentences::clock::Zda::from_unix_us(unix_us).ok_or("date")?;

@@ -10,7 +10,7 @@
 //!            82 chars, resync)  formatter,  HDT THS ROT VHW       receive time,    invalid → bit
 //!                               fields)     VBW RSA RPM; ACN)     age limit)       cleared, NaN)
 //!
-//!  Command / own ship / alerts ─► writer::write(..) ─► bytes (ROR PRC HTD ALF ALC ACN RMC GGA HDT VTG ROT)
+//!  Command / own ship / alerts ─► writer::write(..) ─► bytes (ROR PRC TRC HTD ALF ALC ACN RMC GGA HDT VTG ROT)
 //! ```
 //!
 //! Positions are WGS-84 latitude/longitude, converted to the core's local north/east frame by

@@ -124,30 +124,78 @@ fn steps_once_the_clock_passes_the_instant_and_answers_for_it() {
     assert_eq!(n.counters().steps, 2);
 }
 
+/// A sensor tick as [`sensors`], but nearly at rest (0.2 kn) with the heading 020°, 20° off the
+/// track's course (north): the bow thruster's work (D-TRK-22).
+fn slow_sensors_heading_20() -> String {
+    [
+        "GPGGA,000000.00,3035.39542,N,12204.02000,E,8,,,,M,,M,,",
+        "GPRMC,000000.00,V,3035.39542,N,12204.02000,E,0.20,020.00,010626,,,S,V",
+        "HEHDT,020.00,T",
+        "HEROT,0.0,A",
+        "VDVBW,0.20,0.00,A,0.20,0.00,A,,V,,V",
+        "IIRSA,0.0,A,,V",
+        "ERRPM,S,0,10.0,,A",
+    ]
+    .iter()
+    .map(|b| line(b))
+    .collect()
+}
+
 /// A ship with a bow thruster gets its order in a TRC command after PRC at every step
-/// (D-NMEA-28); the order is the core's, in per cent; a ship without one gets none (above).
+/// (D-NMEA-28): the core's order in per cent, here turning the bow to port toward the track's
+/// course; in failsafe (the watchdog's trip) the order is 0. A ship without one gets no TRC
+/// (the exact sequence above).
 #[test]
 fn a_ship_with_a_bow_thruster_gets_a_trc_command_every_step() {
+    use autopilot_core::io::Mode;
     use autopilot_nmea::sentences::orders::parse_trc;
     let mut params = AutopilotParams::default();
     params.track.bow_thruster_yaw_accel_radps2 = 1.1e-4;
     params.track.bow_thruster_time_constant_s = 10.0;
     params.track.bow_thruster_fade_speed_mps = 2.0;
+    let limit = params.limits.failsafe_after_steps as usize;
     let mut n = node_with(params);
-    feed(&mut n, &zda(0.0));
-    feed(&mut n, &sensors());
-    let replies = feed(&mut n, &zda(0.1));
-    let kinds: Vec<&str> = replies.iter().map(|r| &r[..6]).collect();
+    let trc_of = |replies: &[String]| {
+        let kinds: Vec<&str> = replies.iter().map(|r| &r[..6]).collect();
+        assert_eq!(
+            &kinds[..4],
+            ["$AGROR", "$AGPRC", "$AGTRC", "$AGHTD"],
+            "{replies:?}"
+        );
+        assert!(replies[2].starts_with("$AGTRC,1,"), "{}", replies[2]);
+        assert!(replies[2].contains(",P,,V,,B,C*"), "{}", replies[2]);
+        parse_trc(&Sentence::parse_line(replies[2].as_bytes()).unwrap())
+            .unwrap()
+            .order_fraction()
+            .unwrap()
+    };
+    for k in 0..2 {
+        tick(&mut n, 100.0 + k as f64);
+        feed(&mut n, &zda(k as f64));
+        feed(&mut n, &slow_sensors_heading_20());
+        let replies = feed(&mut n, &zda(k as f64 + 0.1));
+        let sent = trc_of(&replies);
+        let order = n.last_command().unwrap().bow_thruster_order;
+        assert!(
+            order < -0.05,
+            "step {k}: the bow goes to port, order {order}"
+        );
+        assert!(
+            (sent - order).abs() <= 0.0005 + 1e-6,
+            "step {k}: {sent} against {order}"
+        );
+    }
+    // The bus falls silent: the watchdog's failsafe orders stop the thruster.
+    for k in 1..limit {
+        assert!(tick(&mut n, 101.0 + k as f64).is_empty());
+    }
+    let tripped = tick(&mut n, 101.0 + limit as f64);
     assert_eq!(
-        &kinds[..4],
-        ["$AGROR", "$AGPRC", "$AGTRC", "$AGHTD"],
-        "{replies:?}"
+        status_of(&tripped).mode,
+        Mode::Failsafe as u8,
+        "{tripped:?}"
     );
-    let trc = parse_trc(&Sentence::parse_line(replies[2].as_bytes()).unwrap()).unwrap();
-    let order = n.last_command().unwrap().bow_thruster_order;
-    assert!((trc.order_fraction().unwrap() - order).abs() <= 0.0005 + 1e-6);
-    assert!(replies[2].starts_with("$AGTRC,1,"), "{}", replies[2]);
-    assert!(replies[2].contains(",P,,V,,B,C*"), "{}", replies[2]);
+    assert_eq!(trc_of(&tripped), 0.0);
 }
 
 #[test]

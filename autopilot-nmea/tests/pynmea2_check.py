@@ -6,7 +6,7 @@ Usage: pynmea2_check.py FILE   (one sentence per line, as written by the emit_se
 Every line must pass pynmea2's framing regex and checksum (pynmea2.parse(check=True)). For the
 formatters pynmea2 knows (RMC GGA GNS VTG HDT ROT VHW VBW RSA RPM ZDA WPL RTE TXT) the sentence
 must parse into its class, and a few fields are cross-checked against the raw text. pynmea2 1.19
-has no class for ROR PRC HTD ALF ALC ACN ARC THS: for those it raises SentenceTypeError, which it does only
+has no class for ROR PRC TRC HTD ALF ALC ACN ARC THS: for those it raises SentenceTypeError, which it does only
 after the framing and checksum have been accepted; the script then checks the field count
 against the layout we document (D-NMEA-04). Exit status 0 only if every line passes.
 """
@@ -16,7 +16,7 @@ from collections import Counter
 import pynmea2
 
 # Data fields per formatter, as our writers emit them (layout edition in D-NMEA-04).
-FIELD_COUNT = {"ROR": 5, "PRC": 8, "HTD": 17, "ALF": 13, "ACN": 6, "ARC": 5, "THS": 2}
+FIELD_COUNT = {"ROR": 5, "PRC": 8, "TRC": 8, "HTD": 17, "ALF": 13, "ACN": 6, "ARC": 5, "THS": 2}
 
 
 def check(line):

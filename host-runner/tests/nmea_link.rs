@@ -74,17 +74,28 @@ enum Ending {
     HoldsAtTheEdge,
 }
 
-fn compare(label: &str, s: Scenario, ending: Ending) {
+/// The voyage of `s` on the frame link (`mem`) and over `nmea-tcp`.
+fn both_links(s: &Scenario) -> (RunOutcome, RunOutcome) {
     let mut frame_s = s.clone();
     frame_s.link.spec = LinkSpec::Mem;
-    let mut nmea_s = s;
+    let mut nmea_s = s.clone();
     nmea_s.link.spec = LinkSpec::NmeaTcp("127.0.0.1:0".into());
-    let frame = run_scenario(&frame_s).unwrap();
-    let nmea = run_scenario(&nmea_s).unwrap();
+    (
+        run_scenario(&frame_s).unwrap(),
+        run_scenario(&nmea_s).unwrap(),
+    )
+}
+
+fn compare(label: &str, s: Scenario, ending: Ending) {
+    let (frame, nmea) = both_links(&s);
+    compare_outcomes(label, &frame, &nmea, ending);
+}
+
+fn compare_outcomes(label: &str, frame: &RunOutcome, nmea: &RunOutcome, ending: Ending) {
     assert_eq!(frame.stop_reason, nmea.stop_reason, "{label}");
     assert_eq!(nmea.link.replies_missing, 0, "{label}");
     assert_eq!(nmea.link.frames_rejected(), 0, "{label}: refused sentences");
-    let g = gap(&frame, &nmea);
+    let g = gap(frame, nmea);
     println!(
         "{label}: frame link arrival {:.0} s, rest {:.0} s, max path deviation {:.3} m, final {:.2} m from the berth | NMEA gaps: arrival {:.0} s, rest {:.0} s, max deviation {:.3} m, final position {:.3} m",
         frame.reached_berth_s.unwrap(),
@@ -125,7 +136,7 @@ fn compare(label: &str, s: Scenario, ending: Ending) {
     }
     // Not the same run: the NMEA quantisation must show (the comparison can fail).
     assert_ne!(frame.trace_sha256, nmea.trace_sha256, "{label}");
-    alerts_match(label, &frame, &nmea, ending);
+    alerts_match(label, frame, nmea, ending);
 }
 
 /// The bridge's alerts (D-RUN-60): over NMEA the alarm counts come from the ALF sentences and
@@ -297,13 +308,7 @@ fn thruster_scenario(speed_mps: f64, toward_deg: f64) -> Scenario {
 /// NMEA matches the frame link within the tolerances, and the thruster is used as much.
 #[test]
 fn a_ship_with_a_bow_thruster_is_steered_over_nmea_with_trc_as_on_the_frame_link() {
-    let s = thruster_scenario(0.3, 90.0);
-    let mut frame_s = s.clone();
-    frame_s.link.spec = LinkSpec::Mem;
-    let mut nmea_s = s.clone();
-    nmea_s.link.spec = LinkSpec::NmeaTcp("127.0.0.1:0".into());
-    let frame = run_scenario(&frame_s).unwrap();
-    let nmea = run_scenario(&nmea_s).unwrap();
+    let (frame, nmea) = both_links(&thruster_scenario(0.3, 90.0));
     let hard = |o: &RunOutcome| {
         o.trace
             .rows
@@ -333,9 +338,10 @@ fn a_ship_with_a_bow_thruster_is_steered_over_nmea_with_trc_as_on_the_frame_link
         / frame.trace.rows.len() as f64;
     println!("mean |order difference| {gap:.4}");
     assert!(gap < 0.05, "mean order difference {gap}");
-    compare(
+    compare_outcomes(
         "yangshan-b573 with a bow thruster, 0.3 m/s toward E",
-        s,
+        &frame,
+        &nmea,
         Ending::Settles,
     );
 }

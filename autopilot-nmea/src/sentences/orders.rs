@@ -103,9 +103,11 @@ fn demand(value: &[u8], mode: &[u8], n: u8) -> Result<RpmDemand, Reject> {
 /// Largest per-cent demand TRC may carry (the thruster's full thrust).
 pub const TRC_PERCENT_LIMIT: f64 = 100.0;
 
-/// Parses a framed TRC sentence (`$--TRC,x,x.x,a,x.x,a,x.x,a,a`, D-NMEA-28). A per-cent
-/// demand beyond ±100 %, an azimuth outside 0 … 360°, a missing thruster number, operating
-/// location or status flag are refused with the field's number.
+/// Parses a framed TRC sentence (`$--TRC,x,x.x,a,x.x,a,x.x,a,a`, D-NMEA-28). A thruster
+/// number missing or outside 1 … 255, a per-cent demand beyond ±100 %, an unknown mode
+/// indicator, a demand or pitch missing under mode P or R, an azimuth outside [0, 360)°, a
+/// missing operating location or status flag are refused with the field's number (the first
+/// bad field).
 pub fn parse_trc(sentence: &Sentence) -> Result<Trc, Reject> {
     if sentence.formatter() != Some(*b"TRC") {
         return Err(Reject::new(RejectReason::Unsupported, 0));
@@ -120,24 +122,32 @@ pub fn parse_trc(sentence: &Sentence) -> Result<Trc, Reject> {
         loc,
         status,
     ] = take::<8>(sentence.fields());
-    let thruster_number = field::unsigned(number, 1)?
-        .ok_or(Reject::new(RejectReason::FieldMissing, 1))
-        .and_then(|v| u8::try_from(v).map_err(|_| Reject::new(RejectReason::OutOfRange, 1)))?;
+    let thruster_number = match field::unsigned(number, 1)? {
+        None => return Err(Reject::new(RejectReason::FieldMissing, 1)),
+        Some(v) => match u8::try_from(v) {
+            Ok(n) if n > 0 => n,
+            _ => return Err(Reject::new(RejectReason::OutOfRange, 1)),
+        },
+    };
     let rpm = demand(rpm, rpm_mode, 2)?;
     if let RpmDemand::Percent(p) = rpm
         && f64::from(p.abs()) > TRC_PERCENT_LIMIT
     {
         return Err(Reject::new(RejectReason::OutOfRange, 2));
     }
+    // Pitch in per cent is kept; in degrees (D) or invalid (V, null) it is not.
     let pitch_percent = match (field::character(pitch_mode, 5)?, field::number(pitch, 4)?) {
         (Some(b'P'), Some(v)) => Some(v as f32),
-        _ => None,
+        (Some(b'P'), None) => return Err(Reject::new(RejectReason::FieldMissing, 4)),
+        (Some(b'D' | b'V') | None, _) => None,
+        (Some(_), _) => return Err(Reject::new(RejectReason::FieldMalformed, 5)),
     };
     let azimuth_deg = match field::number(azimuth, 6)? {
         Some(a) if (0.0..360.0).contains(&a) => Some(a as f32),
         Some(_) => return Err(Reject::new(RejectReason::OutOfRange, 6)),
         None => None,
     };
+    let location = source(field::character(loc, 7)?, 7)?;
     let status = match field::character(status, 8)? {
         Some(b'C') => SentenceStatus::Command,
         Some(b'R') => SentenceStatus::Report,
@@ -149,7 +159,7 @@ pub fn parse_trc(sentence: &Sentence) -> Result<Trc, Reject> {
         rpm,
         pitch_percent,
         azimuth_deg,
-        location: source(field::character(loc, 7)?, 7)?,
+        location,
         status,
     })
 }
@@ -461,7 +471,10 @@ mod tests {
         };
         let n = write(*b"AG", &Trc::from_command(&cmd), &mut buf).unwrap();
         assert!(buf[..n].starts_with(b"$AGTRC,1,,V,,V,,B,C*"));
-        assert_eq!(parse_trc(&line(&buf[..n])).unwrap().order_fraction(), None);
+        assert_eq!(
+            parse_trc(&line(&buf[..n])).unwrap().order_fraction(),
+            Some(0.0)
+        );
     }
 
     #[test]
@@ -488,6 +501,10 @@ mod tests {
         for (body, field) in [
             ("$AGTRC,,20.0,P,,V,,B,C", 1),
             ("$AGTRC,300,20.0,P,,V,,B,C", 1),
+            ("$AGTRC,0,20.0,P,,V,,B,C", 1),
+            ("$AGTRC,1,20.0,P,,X,,B,C", 5),
+            ("$AGTRC,1,20.0,P,,P,,B,C", 4),
+            ("$AGTRC,1,20.0,P,,V,,,X", 7),
             ("$AGTRC,1,120.0,P,,V,,B,C", 2),
             ("$AGTRC,1,20.0,X,,V,,B,C", 3),
             ("$AGTRC,1,,P,,V,,B,C", 2),

@@ -7,6 +7,7 @@
 //! | VHW, VBW, RSA, RPM | emulated log, rudder and shaft sensors | VBW: v3.0+ (stern pairs); the rest unchanged since v2 | [`own_ship`] |
 //! | ROR | rudder order | v3.0+ / IEC 61162-1 ed. 4+ (with command source location) | [`orders`] |
 //! | PRC | propulsion (shaft) order | v4.0+ / IEC 61162-1 ed. 4+ | [`orders`] |
+//! | TRC | bow-thruster order (D-NMEA-28) | v4.0+ / IEC 61162-1 ed. 4+ | [`orders`] |
 //! | HTD | heading/track controller data | v3.0+ / IEC 61162-1 ed. 3+ | [`orders`] |
 //! | ALF, ALC, ACN | bridge alert management | IEC 61162-1 ed. 5 (2016), NMEA 0183 v4.10+ (BAM, IMO MSC.302(87)) | [`alerts`] |
 //!

@@ -217,13 +217,15 @@ impl Trc {
     }
 
     /// The thrust order as a fraction of full thrust (positive to starboard), if this is a
-    /// command in per cent; `None` for a report, an invalid demand or one in rev/min (the
-    /// thruster's rev/min at full thrust is not known here).
+    /// command in per cent, 0 for a command whose demand is invalid (mode V: no thrust);
+    /// `None` for a report (not a command) or a demand in rev/min (the thruster's rev/min at
+    /// full thrust is not known here).
     pub fn order_fraction(&self) -> Option<f32> {
         match (self.status, self.rpm) {
             (SentenceStatus::Command, RpmDemand::Percent(p)) if p.is_finite() => {
                 Some((p / 100.0).clamp(-1.0, 1.0))
             }
+            (SentenceStatus::Command, RpmDemand::Invalid) => Some(0.0),
             _ => None,
         }
     }

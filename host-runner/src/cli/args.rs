@@ -376,7 +376,7 @@ pub struct ServeArgs {
     #[arg(long, value_name = "HEX", value_parser = signing_key)]
     pub signing_key_hex: Option<[u8; 32]>,
     /// Serve the NMEA 0183 autopilot (`autopilot_nmea::node::NmeaNode`) instead of the frame
-    /// node: sentences in, ROR/PRC/HTD/alerts out, its route from WPL + RTE; the client is
+    /// node: sentences in, ROR/PRC/(TRC)/HTD/alerts out, its route from WPL + RTE; the client is
     /// `berth --link nmea-remote:HOST:PORT` (D-RUN-63).
     #[arg(long, conflicts_with_all = ["signing_key_hex", "faults", "period_ms"])]
     pub nmea: bool,

@@ -13,7 +13,7 @@
 //! ```text
 //!  for every tick τ in (t_{k−1}, t_k]:  ZDA(τ) (unless already sent), the sentences due at τ
 //!  ZDA(next tick after t_k)             the bus clock passes t_k: the autopilot steps for t_k
-//!  ◄── ROR, PRC, $PXAPS(t_k)            wait (up to the link timeout) for the status of t_k
+//!  ◄── ROR, PRC, (TRC), $PXAPS(t_k)     wait (up to the link timeout) for the status of t_k
 //! ```
 //!
 //! A ROR whose order status is V (the core's failsafe) is taken as midships, the order the
@@ -34,7 +34,7 @@ use autopilot_nmea::sentences::alert::{parse_alc, parse_alf};
 use autopilot_nmea::sentences::orders::{parse_htd, parse_prc, parse_ror, parse_status, parse_trc};
 use autopilot_nmea::sentences::route::parse_txt;
 use autopilot_nmea::writer::alerts::{AlertId, AlertState};
-use autopilot_nmea::writer::orders::{RpmDemand, SentenceStatus};
+use autopilot_nmea::writer::orders::BOW_THRUSTER_NUMBER;
 
 use super::nmea_sensors::{SensorError, SensorSuite, interpolate};
 use super::side::{AutopilotSide, SideError};
@@ -56,10 +56,7 @@ pub struct NmeaSide<L: Link> {
     last_clock_us: Option<u64>,
     timeout: Duration,
     stats: LinkStats,
-    ror: Option<f32>,
-    prc: Option<f32>,
-    trc: Option<f32>,
-    bow_thruster: bool,
+    orders: ReplyOrders,
     bytes_sent: u64,
     finisher: Option<Finisher>,
     route: Option<Vec<u8>>,
@@ -118,10 +115,7 @@ impl<L: Link> NmeaSide<L> {
             last_clock_us: None,
             timeout,
             stats: LinkStats::default(),
-            ror: None,
-            prc: None,
-            trc: None,
-            bow_thruster: false,
+            orders: ReplyOrders::default(),
             bytes_sent: 0,
             finisher,
             route: None,
@@ -136,7 +130,7 @@ impl<L: Link> NmeaSide<L> {
     /// The ship has a bow thruster: every reply must carry its order in a TRC command
     /// (D-NMEA-28), else it counts as missing.
     pub fn with_bow_thruster(mut self, has_one: bool) -> Self {
-        self.bow_thruster = has_one;
+        self.orders.bow_thruster = has_one;
         self
     }
 
@@ -303,21 +297,11 @@ impl<L: Link> NmeaSide<L> {
                     continue;
                 };
                 self.stats.frames_received += 1;
-                if let Ok(r) = parse_ror(&sentence) {
-                    self.ror = Some(r.starboard_rad.unwrap_or(0.0));
-                } else if let Ok(p) = parse_prc(&sentence) {
-                    self.prc = p.shaft_rps();
-                } else if let Ok(t) = parse_trc(&sentence) {
-                    // The bow thruster (an odd number) takes a command in per cent; an invalid
-                    // demand (V) stops it; a report, or a demand in rev/min, is no order.
-                    if t.thruster_number % 2 == 1 && t.status == SentenceStatus::Command {
-                        self.trc = match t.rpm {
-                            RpmDemand::Invalid => Some(0.0),
-                            _ => t.order_fraction(),
-                        };
-                    }
-                } else if let Ok(st) = parse_status(&sentence) {
-                    let (ror, prc, trc) = (self.ror.take(), self.prc.take(), self.trc.take());
+                if self.orders.offer(&sentence) {
+                    continue;
+                }
+                if let Ok(st) = parse_status(&sentence) {
+                    let orders = self.orders.close()?;
                     if st.time_us != t_us {
                         self.stats.replies_stale += 1;
                         continue;
@@ -333,12 +317,14 @@ impl<L: Link> NmeaSide<L> {
                         }
                     }
                     self.status_alarms = alarms;
-                    let (Some(rudder), Some(shaft)) = (ror, prc) else {
+                    let Some(Orders {
+                        rudder,
+                        shaft,
+                        thruster,
+                    }) = orders
+                    else {
                         continue;
                     };
-                    if self.bow_thruster && trc.is_none() {
-                        continue;
-                    }
                     return Ok(Some(Command {
                         time_us: st.time_us,
                         rudder_order_rad: rudder,
@@ -352,7 +338,7 @@ impl<L: Link> NmeaSide<L> {
                         alarms: AlarmFlags::from_bits_retain(st.alarms),
                         current_north_mps: st.current_north_mps,
                         current_east_mps: st.current_east_mps,
-                        bow_thruster_order: trc.unwrap_or(0.0),
+                        bow_thruster_order: thruster,
                     }));
                 } else if !self.observe(&sentence) {
                     self.stats.host_frames_rejected += 1;
@@ -362,6 +348,92 @@ impl<L: Link> NmeaSide<L> {
                 return Ok(None);
             }
         }
+    }
+}
+
+/// Complete replies without a TRC, none ever seen, after which a thruster ship's side gives
+/// up: the autopilot at the other end was not commissioned with the ship's bow thruster.
+pub const REPLIES_WITHOUT_TRC_LIMIT: u32 = 5;
+
+/// The orders of one reply.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Orders {
+    rudder: f32,
+    shaft: f32,
+    thruster: f32,
+}
+
+/// The orders of the reply being read: ROR, PRC and (a ship with a bow thruster) TRC, closed by
+/// the `$PXAPS` of the step (D-NMEA-28).
+#[derive(Debug, Default)]
+struct ReplyOrders {
+    /// The ship has a bow thruster: its order is required in every reply.
+    bow_thruster: bool,
+    ror: Option<f32>,
+    prc: Option<f32>,
+    trc: Option<f32>,
+    trc_seen: bool,
+    without_trc: u32,
+}
+
+impl ReplyOrders {
+    /// Takes `sentence` if it is one of the orders (true), else leaves it (false). A ROR opens a
+    /// reply (it is the first sentence of one): what is left of an earlier reply whose
+    /// `$PXAPS` was lost is dropped. The bow thruster (number 1) takes a TRC command in per cent;
+    /// a demand with mode V means no thrust; a status report, a demand in rev/min or another
+    /// thruster's TRC is no order for it and leaves what the reply already gave.
+    fn offer(&mut self, sentence: &Sentence) -> bool {
+        if let Ok(r) = parse_ror(sentence) {
+            self.prc = None;
+            self.trc = None;
+            self.ror = Some(r.starboard_rad.unwrap_or(0.0));
+        } else if let Ok(p) = parse_prc(sentence) {
+            self.prc = p.shaft_rps();
+        } else if let Ok(t) = parse_trc(sentence) {
+            if t.thruster_number == BOW_THRUSTER_NUMBER
+                && let Some(order) = t.order_fraction()
+            {
+                self.trc = Some(order);
+            }
+        } else {
+            return false;
+        }
+        true
+    }
+
+    /// The reply's `$PXAPS` arrived: its orders, `None` when one is missing (ROR, a PRC in
+    /// rev/min, and for a thruster ship a usable TRC). A thruster ship's side that has had
+    /// [`REPLIES_WITHOUT_TRC_LIMIT`] complete replies in a row without a TRC, and never one
+    /// with it, fails with the reason instead of steering the ship without its thruster.
+    fn close(&mut self) -> Result<Option<Orders>, SideError> {
+        let (ror, prc, trc) = (self.ror.take(), self.prc.take(), self.trc.take());
+        let (Some(rudder), Some(shaft)) = (ror, prc) else {
+            return Ok(None);
+        };
+        if !self.bow_thruster {
+            // A TRC to a ship without a thruster is nobody's order.
+            return Ok(Some(Orders {
+                rudder,
+                shaft,
+                thruster: 0.0,
+            }));
+        }
+        let Some(thruster) = trc else {
+            self.without_trc += 1;
+            if !self.trc_seen && self.without_trc >= REPLIES_WITHOUT_TRC_LIMIT {
+                return Err(SideError::NoThrusterOrder {
+                    replies: self.without_trc,
+                });
+            }
+            return Ok(None);
+        };
+        self.trc_seen = true;
+        self.without_trc = 0;
+        Ok(Some(Orders {
+            rudder,
+            shaft,
+            thruster,
+        }))
     }
 }
 
@@ -434,5 +506,135 @@ impl<L: Link> AutopilotSide for NmeaSide<L> {
             self.stats.node_frames_rejected = f()?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use autopilot_nmea::writer::orders::{Prc, Ror, Trc};
+    use autopilot_nmea::writer::{Emit, write};
+
+    fn sentence<E: Emit>(e: &E) -> Vec<u8> {
+        let mut buf = [0u8; 82];
+        let n = write(*b"AG", e, &mut buf).unwrap();
+        buf[..n].to_vec()
+    }
+
+    fn text(body: &str) -> Vec<u8> {
+        let x = body.bytes().skip(1).fold(0u8, |a, b| a ^ b);
+        format!("{body}*{x:02X}\r\n").into_bytes()
+    }
+
+    /// One reply: the sentences offered in order, then the `$PXAPS` closing it.
+    fn reply(o: &mut ReplyOrders, sentences: &[Vec<u8>]) -> Result<Option<Orders>, SideError> {
+        for s in sentences {
+            assert!(o.offer(&Sentence::parse_line(s).unwrap()), "not an order");
+        }
+        o.close()
+    }
+
+    fn command(thruster: f32) -> Command {
+        Command {
+            rudder_order_rad: 0.1,
+            shaft_order_rps: 1.0,
+            bow_thruster_order: thruster,
+            ..Command::default()
+        }
+    }
+
+    #[test]
+    fn a_thruster_ship_takes_the_trc_order_and_needs_it_in_every_reply() {
+        let mut o = ReplyOrders {
+            bow_thruster: true,
+            ..ReplyOrders::default()
+        };
+        let c = command(-0.25);
+        let (ror, prc, trc) = (
+            sentence(&Ror::from_command(&c)),
+            sentence(&Prc::from_command(&c)),
+            sentence(&Trc::from_command(&c)),
+        );
+        let got = reply(&mut o, &[ror.clone(), prc.clone(), trc.clone()])
+            .unwrap()
+            .unwrap();
+        assert!((got.thruster + 0.25).abs() < 1e-6);
+        assert!((got.rudder - 0.1).abs() < 1e-3 && (got.shaft - 1.0).abs() < 1e-3);
+        // A reply without its TRC is incomplete (the plant holds the last orders), never an
+        // error once a TRC has been seen.
+        for _ in 0..2 * REPLIES_WITHOUT_TRC_LIMIT {
+            assert_eq!(reply(&mut o, &[ror.clone(), prc.clone()]).unwrap(), None);
+        }
+        // Mode V is no thrust; a status report, a demand in rev/min and a stern thruster's
+        // TRC are no order for the bow thruster and leave the reply's order as it was.
+        let v = text("$AGTRC,1,,V,,V,,B,C");
+        assert_eq!(
+            reply(&mut o, &[ror.clone(), prc.clone(), v])
+                .unwrap()
+                .unwrap()
+                .thruster,
+            0.0
+        );
+        for other in [
+            text("$AGTRC,1,50.0,P,,V,,B,R"),
+            text("$AGTRC,1,300.0,R,,V,,B,C"),
+            text("$AGTRC,2,50.0,P,,V,,B,C"),
+        ] {
+            let got = reply(
+                &mut o,
+                &[ror.clone(), prc.clone(), trc.clone(), other.clone()],
+            );
+            assert!((got.unwrap().unwrap().thruster + 0.25).abs() < 1e-6);
+            assert_eq!(
+                reply(&mut o, &[ror.clone(), prc.clone(), other]).unwrap(),
+                None
+            );
+        }
+        // A new ROR opens a reply: a TRC left from one whose `$PXAPS` was lost does not count.
+        assert!(o.offer(&Sentence::parse_line(&trc).unwrap()));
+        assert_eq!(reply(&mut o, &[ror, prc]).unwrap(), None);
+    }
+
+    #[test]
+    fn a_node_that_never_sends_trc_to_a_thruster_ship_is_an_error_naming_the_cause() {
+        let mut o = ReplyOrders {
+            bow_thruster: true,
+            ..ReplyOrders::default()
+        };
+        let c = command(0.5);
+        let (ror, prc) = (
+            sentence(&Ror::from_command(&c)),
+            sentence(&Prc::from_command(&c)),
+        );
+        for _ in 1..REPLIES_WITHOUT_TRC_LIMIT {
+            assert_eq!(reply(&mut o, &[ror.clone(), prc.clone()]).unwrap(), None);
+        }
+        let e = reply(&mut o, &[ror, prc]).unwrap_err().to_string();
+        assert!(e.contains("TRC") && e.contains("bow thruster"), "{e}");
+    }
+
+    #[test]
+    fn a_ship_without_a_thruster_ignores_trc() {
+        let mut o = ReplyOrders::default();
+        let c = command(0.8);
+        let got = reply(
+            &mut o,
+            &[
+                sentence(&Ror::from_command(&c)),
+                sentence(&Prc::from_command(&c)),
+                sentence(&Trc::from_command(&c)),
+            ],
+        )
+        .unwrap()
+        .unwrap();
+        assert_eq!(got.thruster, 0.0);
+        let got = reply(
+            &mut o,
+            &[
+                sentence(&Ror::from_command(&c)),
+                sentence(&Prc::from_command(&c)),
+            ],
+        );
+        assert!(got.unwrap().is_some(), "no TRC needed");
     }
 }

@@ -57,6 +57,16 @@ pub enum SideError {
     /// The NMEA autopilot refused the route sent as WPL + RTE, or did not answer it.
     #[error("the NMEA autopilot did not take the route: {0}")]
     RouteRefused(String),
+    /// The ship has a bow thruster, and the NMEA autopilot answers without a TRC for it
+    /// (D-NMEA-28): it was not commissioned with the thruster.
+    #[error(
+        "the NMEA autopilot sends no thruster order (TRC) for the ship's bow thruster: {replies} \
+         complete replies without one; serve it with the same ship (`serve --nmea --scenario`)"
+    )]
+    NoThrusterOrder {
+        /// Complete replies without a TRC.
+        replies: u32,
+    },
     /// The thread serving the in-process autopilot node panicked.
     #[error("the in-process autopilot node's thread ended abnormally")]
     NodeThread,
