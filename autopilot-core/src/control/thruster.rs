@@ -42,6 +42,22 @@ pub struct BowThrusterModel {
 }
 
 impl BowThrusterModel {
+    /// Time constant of the heading loop at rest T_ψ = 2.5·T_r = 5·T_T, s (module docs).
+    pub fn heading_time_constant_s(&self) -> f32 {
+        HEADING_LOOP_SEPARATION * RATE_LOOP_LAG_RATIO * self.time_constant_s
+    }
+
+    /// The weight w(u) of the thruster at speed through the water `speed_water_mps` (module
+    /// docs): 1 below u_f/2, 0 from u_f (and for a non-finite speed).
+    pub fn weight(&self, speed_water_mps: f32) -> f32 {
+        let w = math::clamp(
+            2.0 * (1.0 - speed_water_mps.abs() / self.fade_speed_mps),
+            0.0,
+            1.0,
+        );
+        if w.is_nan() { 0.0 } else { w }
+    }
+
     /// The thrust order τ ∈ [−1, 1] (positive pushes the bow to starboard) for heading error
     /// `error_rad` (ordered minus actual, wrapped), yaw rate `yaw_rate_radps` and speed through
     /// the water `speed_water_mps` (module docs).
@@ -50,16 +66,12 @@ impl BowThrusterModel {
         if !(b > 0.0 && self.time_constant_s > 0.0 && self.fade_speed_mps > 0.0) {
             return 0.0;
         }
-        let weight = math::clamp(
-            2.0 * (1.0 - speed_water_mps.abs() / self.fade_speed_mps),
-            0.0,
-            1.0,
-        );
-        if weight == 0.0 || weight.is_nan() {
+        let weight = self.weight(speed_water_mps);
+        if weight == 0.0 {
             return 0.0;
         }
         let t_r = RATE_LOOP_LAG_RATIO * self.time_constant_s;
-        let t_psi = HEADING_LOOP_SEPARATION * t_r;
+        let t_psi = self.heading_time_constant_s();
         let linear = error_rad.abs() / t_psi;
         let braking = math::sqrt(2.0 * BRAKING_SHARE * b * error_rad.abs());
         let rate = if linear < braking { linear } else { braking };

@@ -16,7 +16,7 @@
 //! The heading PD and the speed PI of `control` then act on ψ_d and on the speed **through the
 //! water** u_w,d (and, for a ship with a bow thruster, the thruster on the heading at low speed,
 //! `control::thruster`, D-TRK-22), with gains from the ship's Nomoto model scheduled with speed
-//! ([`NomotoModel`]). Decisions D-TRK-01 … D-TRK-23 (docs/decisions/track.md) give the choices
+//! ([`NomotoModel`]). Decisions D-TRK-01 … D-TRK-24 (docs/decisions/track.md) give the choices
 //! and their sources.
 //!
 //! # Why one velocity law covers transit, approach and hold
@@ -422,11 +422,26 @@ impl TrackControl {
         // so the heading that puts it along w_d is ψ_w − β_w (course control, D-TRK-04).
         let sideslip = if u_w > p.steering_speed_mps() {
             self.drift.update(v_w, m.yaw_rate_radps, dt_s);
+            if let Some(t) = p.bow_thruster {
+                // As fast as the thruster's heading loop, which turns the ship onto the
+                // compensated heading at low speed (D-TRK-24).
+                self.drift
+                    .update_leeway(v_w, m.yaw_rate_radps, dt_s, t.heading_time_constant_s());
+            }
             // In a steady turn the sway is ρ·r: the drift the planned yaw rate r_ref = U_g·κ̄
             // will bring, not the sway of the moment (that would feed the yaw back into the
             // heading order). Before the first turn has given ρ, the measured sway (D-TRK-13).
             let v_ref = match self.drift.sway_per_yaw_rate_m(p.lpp_m) {
-                Some(rho) => rho * speed_ground * sm.curvature_per_m,
+                // The leeway is compensated where the bow thruster holds the heading (its
+                // weight, D-TRK-24): a rudder without way cannot hold the heading that would
+                // stem it, and the order would only swing.
+                Some(rho) => match p.bow_thruster {
+                    Some(t) => {
+                        rho * speed_ground * sm.curvature_per_m
+                            + t.weight(u_w) * self.drift.leeway_mps()
+                    }
+                    None => rho * speed_ground * sm.curvature_per_m,
+                },
                 None => v_w,
             };
             math::clamp(math::atan2(v_ref, u_w), -MAX_SIDESLIP_RAD, MAX_SIDESLIP_RAD)
@@ -603,6 +618,7 @@ impl TrackControl {
 pub struct DriftEstimator {
     s_vr: f32,
     s_rr: f32,
+    leeway_mps: f32,
 }
 
 /// Yaw rate below which a sample carries no drift information, rad/s (0.1°/s).
@@ -617,7 +633,14 @@ impl DriftEstimator {
         Self {
             s_vr: 0.0,
             s_rr: 0.0,
+            leeway_mps: 0.0,
         }
+    }
+
+    /// The sway through the water the yaw rate does not explain, low-passed: the leeway (the
+    /// wind's), m/s (D-TRK-24).
+    pub fn leeway_mps(&self) -> f32 {
+        self.leeway_mps
     }
 
     /// One sample of sway through the water `v_mps` and yaw rate `r_radps` over `dt_s`.
@@ -625,6 +648,21 @@ impl DriftEstimator {
         if r_radps.abs() >= DRIFT_MIN_YAW_RATE_RADPS && v_mps.is_finite() && r_radps.is_finite() {
             self.s_vr += v_mps * r_radps * dt_s;
             self.s_rr += r_radps * r_radps * dt_s;
+        }
+    }
+
+    /// One sample of the leeway: the sway through the water `v_mps` that the yaw rate
+    /// `r_radps` does not explain (v − ρ·r), low-passed with time constant `time_constant_s`;
+    /// nothing before ρ is known (D-TRK-24).
+    pub fn update_leeway(&mut self, v_mps: f32, r_radps: f32, dt_s: f32, time_constant_s: f32) {
+        if let Some(rho) = self.sway_per_yaw_rate_m(f32::MAX)
+            && v_mps.is_finite()
+            && r_radps.is_finite()
+            && time_constant_s > 0.0
+        {
+            let residual = v_mps - rho * r_radps;
+            let k = math::clamp(dt_s / time_constant_s, 0.0, 1.0);
+            self.leeway_mps += (residual - self.leeway_mps) * k;
         }
     }
 
@@ -751,6 +789,80 @@ mod tests {
             e.update(-5.0, r, 1.0);
         }
         assert_eq!(e.sway_per_yaw_rate_m(172.0), Some(-172.0));
+    }
+
+    #[test]
+    fn the_leeway_is_the_sway_the_yaw_rate_does_not_explain() {
+        let mut d = DriftEstimator::new();
+        let r = 0.0087;
+        // Before ρ is known there is no leeway estimate.
+        d.update_leeway(0.3, 0.0, 1.0, 50.0);
+        assert_eq!(d.leeway_mps(), 0.0);
+        for _ in 0..90 {
+            d.update(-55.0 * r, r, 1.0);
+        }
+        // Straight running with a steady sway of 0.2 m/s: after five time constants within 1 %.
+        for _ in 0..250 {
+            d.update_leeway(0.2, 0.0, 1.0, 50.0);
+        }
+        assert!((d.leeway_mps() - 0.2).abs() < 0.002, "{}", d.leeway_mps());
+        // Turning with the sway the turn explains plus 0.05 m/s of leeway.
+        for _ in 0..500 {
+            d.update_leeway(-55.0 * r + 0.05, r, 1.0, 50.0);
+        }
+        assert!((d.leeway_mps() - 0.05).abs() < 0.001, "{}", d.leeway_mps());
+        // Non-finite samples and a non-positive time constant change nothing.
+        let before = d.leeway_mps();
+        d.update_leeway(f32::NAN, 0.0, 1.0, 50.0);
+        d.update_leeway(0.2, f32::INFINITY, 1.0, 50.0);
+        d.update_leeway(0.2, 0.0, 1.0, 0.0);
+        assert_eq!(d.leeway_mps(), before);
+    }
+
+    /// A ship at rest at the berth stemming a current of 0.5 m/s toward north (heading south,
+    /// 0.5 m/s ahead through the water), set sideways through the water by `leeway_mps` (the
+    /// wind), after 400 s: the heading order.
+    fn heading_order_at_the_berth_with_leeway(thruster: bool, leeway_mps: f32) -> f32 {
+        let (mut tc, mut p, mut m) = at_rest_off_the_final_leg(0.0);
+        if thruster {
+            p.bow_thruster = Some(crate::control::thruster::BowThrusterModel {
+                yaw_accel_radps2: 1.1e-4,
+                time_constant_s: 10.0,
+                fade_speed_mps: 2.0,
+            });
+        }
+        // ρ from a turn flown earlier.
+        let r = 0.0087;
+        for _ in 0..90 {
+            tc.drift.update(-55.0 * r, r, 1.0);
+        }
+        m.surge_water_mps = 0.5;
+        m.sway_water_mps = leeway_mps;
+        m.surge_mps = 0.0;
+        m.sway_mps = leeway_mps;
+        let mut out = tc.update(&p, &m, 1.0);
+        for _ in 0..400 {
+            out = tc.update(&p, &m, 1.0);
+        }
+        out.heading_desired_rad
+    }
+
+    #[test]
+    fn with_a_bow_thruster_the_heading_order_compensates_the_leeway_at_low_speed() {
+        // The thruster's weight is 1 at 0.5 m/s (fade speed 2 m/s): the order turns the bow by
+        // atan(0.1/0.5) = 11.3° so that the water velocity points where the triangle wants it.
+        let still = heading_order_at_the_berth_with_leeway(true, 0.0);
+        let set = heading_order_at_the_berth_with_leeway(true, 0.1);
+        let shift = math::wrap_pi(set - still);
+        let expected = -math::atan2(0.1, 0.5);
+        assert!(
+            (shift - expected).abs() < 0.01,
+            "{shift} against {expected}"
+        );
+        // Without a thruster the rudder cannot hold that heading at rest: no compensation.
+        let plain_still = heading_order_at_the_berth_with_leeway(false, 0.0);
+        let plain_set = heading_order_at_the_berth_with_leeway(false, 0.1);
+        assert!(math::wrap_pi(plain_set - plain_still).abs() < 1e-6);
     }
 
     /// A ship at rest in slack water, set 100 m off the final leg (0.58 L of the B-573's
