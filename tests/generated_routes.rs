@@ -99,11 +99,12 @@ fn coastal_with(ship: &str) -> Scenario {
 fn a_bow_thruster_lets_the_s175_hold_in_weak_currents() {
     // D-TRK-22: the same 300 routes with the S-175's bow-thruster variant (D-PLANT-68). In
     // 0.05-0.6 m/s, where the S-175 alone berths 90 of 125, the thruster turns it into the
-    // current at rest: 122 of 125 berth (measured 2026-12-15); slack water and 0.6 m/s and
-    // more still all berth.
+    // current at rest: 120 of 125 berth (measured 2026-12-15; 122 before the leeway
+    // compensation of D-TRK-24, which costs two of these windless voyages and gains 101 of
+    // 2,000 in the windy campaign); slack water and 0.6 m/s and more still all berth.
     let s = coastal_with("s175-kijima-bow-thruster");
     assert!(s.autopilot.track.bow_thruster_yaw_accel_radps2 > 0.0);
-    check(s, 25.4, 122);
+    check(s, 25.4, 120);
 }
 
 #[test]

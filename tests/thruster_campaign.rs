@@ -1,7 +1,7 @@
 //! The default campaign (current, wind with gusts, shallow water, hull derivatives ±10 %,
 //! sensor errors; `host-runner campaign --print-spec`) with the B-573 and with its bow-thruster
 //! variant, voyage for voyage: the ship with the thruster must berth more often than the ship
-//! without it, by at least 1 % of the voyages (measured on these 1,000: 935 against 892).
+//! without it, by at least 1 % of the voyages (measured on these 1,000: 941 against 892).
 //! Without the leeway compensation at low speed (D-TRK-24) it did not (890 against 892): the
 //! thruster held the heading the velocity triangle ordered, the wind set the ship sideways at
 //! that heading, and 215 of 2,000 voyages held 60–330 m off the berth until the time cap

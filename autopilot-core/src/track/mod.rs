@@ -234,7 +234,10 @@ pub struct TrackControl {
     active: usize,
     ilos_m: f32,
     current: CurrentEstimator,
-    speed_d_mps: Option<f32>,
+    /// The rate-limited speed order of the last step, m/s; +∞ before the first. A bare f32, not
+    /// an `Option<f32>`: four bytes more in `TrackControl` made the firmware keep another copy
+    /// of it on the stack (+3.8 KB, over the RAM budget of D-CORE-01).
+    speed_d_mps: f32,
     astern: bool,
     drift: DriftEstimator,
     reapproach: bool,
@@ -248,7 +251,7 @@ impl TrackControl {
             active: 0,
             ilos_m: 0.0,
             current: CurrentEstimator::new(),
-            speed_d_mps: None,
+            speed_d_mps: f32::INFINITY,
             astern: false,
             drift: DriftEstimator::new(),
             reapproach: false,
@@ -260,7 +263,7 @@ impl TrackControl {
         self.active = 0;
         self.ilos_m = 0.0;
         self.current.reset();
-        self.speed_d_mps = None;
+        self.speed_d_mps = f32::INFINITY;
         self.astern = false;
         self.drift = DriftEstimator::new();
         self.reapproach = false;
@@ -425,8 +428,13 @@ impl TrackControl {
             if let Some(t) = p.bow_thruster {
                 // As fast as the thruster's heading loop, which turns the ship onto the
                 // compensated heading at low speed (D-TRK-24).
-                self.drift
-                    .update_leeway(v_w, m.yaw_rate_radps, dt_s, t.heading_time_constant_s());
+                self.drift.update_leeway(
+                    v_w,
+                    m.yaw_rate_radps,
+                    dt_s,
+                    t.heading_time_constant_s(),
+                    p.lpp_m,
+                );
             }
             // In a steady turn the sway is ρ·r: the drift the planned yaw rate r_ref = U_g·κ̄
             // will bring, not the sway of the moment (that would feed the yaw back into the
@@ -502,12 +510,14 @@ impl TrackControl {
         };
 
         // --- speed order through the water, rate-limited at the stopping deceleration ---
-        let previous =
+        let previous = if self.speed_d_mps == f32::INFINITY {
+            math::clamp(u_w, -p.astern_speed_mps, p.transit_speed_mps)
+        } else {
             self.speed_d_mps
-                .unwrap_or(math::clamp(u_w, -p.astern_speed_mps, p.transit_speed_mps));
+        };
         let max_change = a * dt_s;
         let speed_d = previous + math::clamp(u_w_target - previous, -max_change, max_change);
-        self.speed_d_mps = Some(speed_d);
+        self.speed_d_mps = speed_d;
 
         // --- alarms ---
         if y_e.abs() > p.cross_track_limit_m {
@@ -652,12 +662,22 @@ impl DriftEstimator {
     }
 
     /// One sample of the leeway: the sway through the water `v_mps` that the yaw rate
-    /// `r_radps` does not explain (v − ρ·r), low-passed with time constant `time_constant_s`;
-    /// nothing before ρ is known (D-TRK-24).
-    pub fn update_leeway(&mut self, v_mps: f32, r_radps: f32, dt_s: f32, time_constant_s: f32) {
-        if let Some(rho) = self.sway_per_yaw_rate_m(f32::MAX)
+    /// `r_radps` does not explain (v − ρ·r, ρ bounded to ±`lpp_m`), low-passed with time
+    /// constant `time_constant_s`; taken only while the ship is not turning (|r| below
+    /// [`DRIFT_MIN_YAW_RATE_RADPS`]: a thruster turning the ship at rest sways it about another
+    /// pivot than the rudder does, which ρ does not describe), and not before ρ is known
+    /// (D-TRK-24).
+    pub fn update_leeway(
+        &mut self,
+        v_mps: f32,
+        r_radps: f32,
+        dt_s: f32,
+        time_constant_s: f32,
+        lpp_m: f32,
+    ) {
+        if let Some(rho) = self.sway_per_yaw_rate_m(lpp_m)
             && v_mps.is_finite()
-            && r_radps.is_finite()
+            && r_radps.abs() < DRIFT_MIN_YAW_RATE_RADPS
             && time_constant_s > 0.0
         {
             let residual = v_mps - rho * r_radps;
@@ -796,31 +816,33 @@ mod tests {
         let mut d = DriftEstimator::new();
         let r = 0.0087;
         // Before ρ is known there is no leeway estimate.
-        d.update_leeway(0.3, 0.0, 1.0, 50.0);
+        d.update_leeway(0.3, 0.0, 1.0, 50.0, 172.0);
         assert_eq!(d.leeway_mps(), 0.0);
         for _ in 0..90 {
             d.update(-55.0 * r, r, 1.0);
         }
         // Straight running with a steady sway of 0.2 m/s: after five time constants within 1 %.
         for _ in 0..250 {
-            d.update_leeway(0.2, 0.0, 1.0, 50.0);
+            d.update_leeway(0.2, 0.0, 1.0, 50.0, 172.0);
         }
         assert!((d.leeway_mps() - 0.2).abs() < 0.002, "{}", d.leeway_mps());
-        // Turning with the sway the turn explains plus 0.05 m/s of leeway.
+        // A slow swing (0.06°/s) with the sway it explains plus 0.05 m/s of leeway.
+        let slow = 0.001;
         for _ in 0..500 {
-            d.update_leeway(-55.0 * r + 0.05, r, 1.0, 50.0);
+            d.update_leeway(-55.0 * slow + 0.05, slow, 1.0, 50.0, 172.0);
         }
         assert!((d.leeway_mps() - 0.05).abs() < 0.001, "{}", d.leeway_mps());
-        // Non-finite samples and a non-positive time constant change nothing.
+        // While turning (0.5°/s), non-finite samples and a non-positive time constant: nothing.
         let before = d.leeway_mps();
-        d.update_leeway(f32::NAN, 0.0, 1.0, 50.0);
-        d.update_leeway(0.2, f32::INFINITY, 1.0, 50.0);
-        d.update_leeway(0.2, 0.0, 1.0, 0.0);
+        d.update_leeway(-55.0 * r + 0.3, r, 1.0, 50.0, 172.0);
+        d.update_leeway(f32::NAN, 0.0, 1.0, 50.0, 172.0);
+        d.update_leeway(0.2, f32::INFINITY, 1.0, 50.0, 172.0);
+        d.update_leeway(0.2, 0.0, 1.0, 0.0, 172.0);
         assert_eq!(d.leeway_mps(), before);
     }
 
-    /// A ship at rest at the berth stemming a current of 0.5 m/s toward north (heading south,
-    /// 0.5 m/s ahead through the water), set sideways through the water by `leeway_mps` (the
+    /// A ship at rest at the berth stemming a current of 0.7 m/s toward north (heading south,
+    /// 0.7 m/s ahead through the water), set sideways through the water by `leeway_mps` (the
     /// wind), after 400 s: the heading order.
     fn heading_order_at_the_berth_with_leeway(thruster: bool, leeway_mps: f32) -> f32 {
         let (mut tc, mut p, mut m) = at_rest_off_the_final_leg(0.0);
@@ -836,7 +858,7 @@ mod tests {
         for _ in 0..90 {
             tc.drift.update(-55.0 * r, r, 1.0);
         }
-        m.surge_water_mps = 0.5;
+        m.surge_water_mps = 0.7;
         m.sway_water_mps = leeway_mps;
         m.surge_mps = 0.0;
         m.sway_mps = leeway_mps;
@@ -849,12 +871,12 @@ mod tests {
 
     #[test]
     fn with_a_bow_thruster_the_heading_order_compensates_the_leeway_at_low_speed() {
-        // The thruster's weight is 1 at 0.5 m/s (fade speed 2 m/s): the order turns the bow by
-        // atan(0.1/0.5) = 11.3° so that the water velocity points where the triangle wants it.
+        // The thruster's weight is 1 at 0.7 m/s (fade speed 2 m/s): the order turns the bow by
+        // atan(0.1/0.7) = 8.1° so that the water velocity points where the triangle wants it.
         let still = heading_order_at_the_berth_with_leeway(true, 0.0);
         let set = heading_order_at_the_berth_with_leeway(true, 0.1);
         let shift = math::wrap_pi(set - still);
-        let expected = -math::atan2(0.1, 0.5);
+        let expected = -math::atan2(0.1, 0.7);
         assert!(
             (shift - expected).abs() < 0.01,
             "{shift} against {expected}"
