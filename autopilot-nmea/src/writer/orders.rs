@@ -142,16 +142,7 @@ impl Emit for Prc {
         w.opt_fixed(self.lever_percent.map(f64::from), 1);
         w.status(self.lever_percent.is_some());
         write_demand(w, self.rpm);
-        match self.pitch_percent {
-            Some(p) => {
-                w.fixed(f64::from(p), 1);
-                w.char(b'P');
-            }
-            None => {
-                w.null();
-                w.char(b'V');
-            }
-        }
+        write_pitch(w, self.pitch_percent);
         w.char(self.location.to_char());
         w.uint(u32::from(self.shaft_number), 1);
     }
@@ -236,16 +227,7 @@ impl Emit for Trc {
     fn fields(&self, w: &mut SentenceWriter<'_>) {
         w.uint(u32::from(self.thruster_number), 1);
         write_demand(w, self.rpm);
-        match self.pitch_percent {
-            Some(p) => {
-                w.fixed(f64::from(p), 1);
-                w.char(b'P');
-            }
-            None => {
-                w.null();
-                w.char(b'V');
-            }
-        }
+        write_pitch(w, self.pitch_percent);
         match self.azimuth_deg {
             Some(a) => w.bearing_deg(f64::from(a), 1, 3),
             None => w.null(),
@@ -255,6 +237,21 @@ impl Emit for Trc {
             SentenceStatus::Command => b'C',
             SentenceStatus::Report => b'R',
         });
+    }
+}
+
+/// A pitch demand in per cent and its mode indicator, or null with mode V (PRC fields 5-6, TRC
+/// fields 4-5).
+fn write_pitch(w: &mut SentenceWriter<'_>, pitch_percent: Option<f32>) {
+    match pitch_percent {
+        Some(p) => {
+            w.fixed(f64::from(p), 1);
+            w.char(b'P');
+        }
+        None => {
+            w.null();
+            w.char(b'V');
+        }
     }
 }
 
