@@ -48,14 +48,14 @@ impl BowThrusterModel {
     }
 
     /// The weight w(u) of the thruster at speed through the water `speed_water_mps` (module
-    /// docs): 1 below u_f/2, 0 from u_f (and for a non-finite speed).
+    /// docs): 1 below u_f/2, 0 from u_f (and for a non-finite speed: `math::clamp` takes NaN
+    /// to its lower bound).
     pub fn weight(&self, speed_water_mps: f32) -> f32 {
-        let w = math::clamp(
+        math::clamp(
             2.0 * (1.0 - speed_water_mps.abs() / self.fade_speed_mps),
             0.0,
             1.0,
-        );
-        if w.is_nan() { 0.0 } else { w }
+        )
     }
 
     /// The thrust order τ ∈ [−1, 1] (positive pushes the bow to starboard) for heading error
@@ -140,6 +140,8 @@ mod tests {
         assert!((m.order(0.05, 0.0, 1.5) - 0.5 * full).abs() < 1e-6);
         assert_eq!(m.order(0.05, 0.0, 2.0), 0.0);
         assert_eq!(m.order(0.05, 0.0, -2.5), 0.0, "astern too");
+        assert_eq!(m.weight(f32::NAN), 0.0);
+        assert_eq!(m.weight(f32::INFINITY), 0.0);
         // Turning toward the order faster than the braking rate: the thruster checks the swing.
         assert!(m.order(0.01, 0.01, 0.0) < 0.0);
     }
