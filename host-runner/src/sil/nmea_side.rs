@@ -301,11 +301,13 @@ impl<L: Link> NmeaSide<L> {
                     continue;
                 }
                 if let Ok(st) = parse_status(&sentence) {
-                    let orders = self.orders.close()?;
                     if st.time_us != t_us {
+                        // A late reply: its orders steer nothing and count for nothing.
+                        self.orders.discard();
                         self.stats.replies_stale += 1;
                         continue;
                     }
+                    let orders = self.orders.close()?;
                     let alarms = AlarmFlags::from_bits_retain(st.alarms);
                     for (bit, name) in AlarmFlags::NAMED {
                         if alarms.contains(bit) && !self.status_alarms.contains(bit) {
@@ -399,6 +401,11 @@ impl ReplyOrders {
             return false;
         }
         true
+    }
+
+    /// The orders read so far belong to a late reply: dropped.
+    fn discard(&mut self) {
+        (self.ror, self.prc, self.trc) = (None, None, None);
     }
 
     /// The reply's `$PXAPS` arrived: its orders, `None` when one is missing (ROR, a PRC in
